@@ -1,0 +1,1 @@
+flapsim_module(core SOURCES error.cpp DEPS Eigen3::Eigen)

@@ -1,0 +1,69 @@
+// The output folder of a run (DESIGN.md "Outputs"):
+//   DIR/summary.json            what was run and the headline results ("status": ok|failed)
+//   DIR/scenario.resolved.toml  every key with its value: `flapsim run` it to repeat the run
+//   DIR/timeseries.csv          one row per step, columns named with units
+//   DIR/fields/NAME_000123.vti|.vtp and DIR/fields/NAME.pvd   VTK over time, for ParaView
+//   DIR/plots/*.png             drawn from the CSV by tools/plot.py
+// Scenario kinds write through this class only, so every run's folder looks the same.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "flapsim/io/csv.hpp"
+#include "flapsim/io/vtk.hpp"
+
+namespace flapsim::io {
+
+class Output {
+ public:
+  /// Creates dir (and dir/fields). Throws RunError if it cannot.
+  explicit Output(std::string dir);
+
+  const std::string& dir() const { return dir_; }
+  /// Summary JSON, written by the app at the end (and on failure with "status": "failed").
+  nlohmann::json& summary() { return summary_; }
+  void write_summary() const;
+
+  /// Opens DIR/timeseries.csv (name "timeseries") or DIR/<name>.csv with the given columns.
+  CsvWriter& timeseries(std::vector<std::string> columns, const std::string& name = "timeseries");
+  /// Writes DIR/fields/<name>_<step:06>.vti and indexes it in DIR/fields/<name>.pvd at time t.
+  void field(const std::string& name, long step, double t, const ImageData& img,
+             Precision prec = Precision::Float32);
+  /// Same for poly data (.vtp): lifting lines, skeleton, feathers, particles.
+  void poly(const std::string& name, long step, double t, const PolyData& poly);
+  /// Absolute path of a file inside the output folder.
+  std::string path(const std::string& relative) const;
+
+ private:
+  std::string dir_;
+  nlohmann::json summary_ = nlohmann::json::object();
+  std::map<std::string, std::unique_ptr<CsvWriter>> csv_;
+  std::map<std::string, std::unique_ptr<Collection>> pvd_;
+};
+
+/// Progress line on stderr: "step 120/4000  t=0.30 s  85 steps/s  ETA 45 s". Silent when
+/// stderr is not a terminal or when quiet. Updates at most ~4 times a second.
+class Progress {
+ public:
+  Progress(bool enabled);
+  /// Starts a phase with a known number of steps (0 = unknown).
+  void start(const std::string& label, long total_steps);
+  void update(long step, double t_s);
+  /// Ends the line.
+  void finish();
+  bool enabled() const { return enabled_; }
+
+ private:
+  bool enabled_;
+  std::string label_;
+  long total_ = 0;
+  double t0_ = 0, last_ = -1;
+  bool open_ = false;
+};
+
+}  // namespace flapsim::io
