@@ -57,6 +57,12 @@ struct Kind {
   bool validation = false;  ///< a validation case: `flapsim validate NAME` runs it on defaults
   Schema schema;          ///< the kind's keys (the common keys are added by the registry)
   std::function<void(const Params&, RunContext&)> run;
+  /// Optional: scripts in tools/ run as `/usr/bin/python3 tools/SCRIPT OUTDIR` after the run
+  /// (tools/plot.py, the generic time-series plots, always runs).
+  std::vector<std::string> plot_scripts;
+  /// Optional: `flapsim export-mjcf FILE.toml` for kinds that hold a multibody model; returns
+  /// the MJCF XML text.
+  std::function<std::string(const Params&)> export_mjcf;
 };
 
 /// Registers a kind; returns true (for use in a static initialiser). Duplicate names abort.
