@@ -1,0 +1,4 @@
+# Airfoil polars: XFOIL polar files, interpolation in alpha and Re, counted extension beyond the
+# table, analytic thin-airfoil polar (DESIGN.md "polar + liftingline"). Depends on core only.
+flapsim_module(polar SOURCES polar.cpp xfoil_file.cpp tabulated.cpp extension.cpp thin_airfoil.cpp
+  DEPS flapsim::core)

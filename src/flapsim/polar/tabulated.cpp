@@ -1,0 +1,110 @@
+#include "flapsim/polar/tabulated.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/core/types.hpp"
+
+namespace flapsim::polar {
+
+TabulatedPolar::TabulatedPolar(std::vector<XfoilPolar> tables, FlatPlateExtension ext)
+    : tables_(std::move(tables)), ext_(ext) {
+  if (tables_.empty()) throw InputError("", "tabulated polar: no polar tables given");
+  FLAPSIM_CHECK(ext_.blend > 0 && ext_.cd90 > 0, "flat-plate extension needs blend, cd90 > 0");
+  std::sort(tables_.begin(), tables_.end(),
+            [](const XfoilPolar& a, const XfoilPolar& b) { return a.re < b.re; });
+  for (std::size_t k = 0; k < tables_.size(); ++k) {
+    const XfoilPolar& t = tables_[k];
+    FLAPSIM_CHECK(t.alpha.size() >= 2 && t.cl.size() == t.alpha.size() &&
+                      t.cd.size() == t.alpha.size() && t.cm.size() == t.alpha.size(),
+                  "polar table arrays must have equal sizes >= 2");
+    for (std::size_t i = 1; i < t.alpha.size(); ++i)
+      FLAPSIM_CHECK(t.alpha[i] > t.alpha[i - 1], "polar table alpha must increase");
+    if (k > 0) {
+      const XfoilPolar& p = tables_[k - 1];
+      if (t.re == p.re)
+        throw InputError(t.file, "same Reynolds number " + std::to_string(t.re) + " as " + p.file +
+                                     " (mixed set: one table per Re)");
+      if (t.mach != tables_[0].mach)
+        throw InputError(t.file, "Mach " + std::to_string(t.mach) + " differs from " +
+                                     tables_[0].file + " (mixed set)");
+      if (t.ncrit != tables_[0].ncrit)
+        throw InputError(t.file, "Ncrit " + std::to_string(t.ncrit) + " differs from " +
+                                     tables_[0].file + " (mixed set)");
+    }
+    cd0_.push_back(*std::min_element(t.cd.begin(), t.cd.end()));
+  }
+}
+
+Coefficients TabulatedPolar::table_at(std::size_t k, double alpha, int& side) const {
+  const XfoilPolar& t = tables_[k];
+  const std::size_t n = t.alpha.size();
+  if (alpha < t.alpha.front() || alpha > t.alpha.back()) {
+    const std::size_t e = alpha < t.alpha.front() ? 0 : n - 1;
+    side = alpha < t.alpha.front() ? -1 : 1;
+    Coefficients edge;
+    edge.cl = t.cl[e];
+    edge.cd = t.cd[e];
+    edge.cm = t.cm[e];
+    return extend(ext_, alpha, t.alpha[e], edge, cd0_[k]);
+  }
+  side = 0;
+  // i: last node with alpha_i <= alpha (i <= n-2), linear on [alpha_i, alpha_i+1].
+  auto it = std::upper_bound(t.alpha.begin(), t.alpha.end(), alpha);
+  std::size_t i = static_cast<std::size_t>(it - t.alpha.begin());
+  i = std::min(std::max<std::size_t>(i, 1), n - 1) - 1;
+  const double s = (alpha - t.alpha[i]) / (t.alpha[i + 1] - t.alpha[i]);
+  Coefficients c;
+  c.cl = t.cl[i] + s * (t.cl[i + 1] - t.cl[i]);
+  c.cd = t.cd[i] + s * (t.cd[i + 1] - t.cd[i]);
+  c.cm = t.cm[i] + s * (t.cm[i + 1] - t.cm[i]);
+  return c;
+}
+
+Polar::Lookup TabulatedPolar::lookup(double alpha, double re) const {
+  Lookup l;
+  const std::size_t nt = tables_.size();
+  if (re <= tables_.front().re || re >= tables_.back().re || nt == 1) {
+    const std::size_t k = re <= tables_.front().re ? 0 : nt - 1;
+    if (re < tables_.front().re) l.re_side = -1;
+    if (re > tables_.back().re) l.re_side = 1;
+    l.c = table_at(k, alpha, l.alpha_side);
+  } else {
+    std::size_t j = 0;
+    while (j + 2 < nt && tables_[j + 1].re <= re) ++j;
+    const double t = (std::log(re) - std::log(tables_[j].re)) /
+                     (std::log(tables_[j + 1].re) - std::log(tables_[j].re));
+    int s0 = 0, s1 = 0;
+    const Coefficients a = table_at(j, alpha, s0);
+    const Coefficients b = table_at(j + 1, alpha, s1);
+    l.c.cl = (1 - t) * a.cl + t * b.cl;
+    l.c.cd = (1 - t) * a.cd + t * b.cd;
+    l.c.cm = (1 - t) * a.cm + t * b.cm;
+    // Extended if either table had to be extended (its weight may be small but is not zero).
+    l.alpha_side = s0 != 0 ? s0 : s1;
+  }
+  l.c.alpha_extended = l.alpha_side != 0;
+  l.c.re_outside = l.re_side != 0;
+  return l;
+}
+
+std::string TabulatedPolar::describe() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "XFOIL tables '%s': %zu files, Re %.3g..%.3g (linear in ln Re), alpha %.1f..%.1f "
+                "deg (linear), flat-plate extension blended over %.1f deg",
+                tables_.front().airfoil.c_str(), tables_.size(), re_min(), re_max(),
+                tables_.front().alpha.front() * kRadToDeg, tables_.front().alpha.back() * kRadToDeg,
+                ext_.blend * kRadToDeg);
+  return buf;
+}
+
+TabulatedPolar load_tabulated_polar(const std::vector<std::string>& paths, FlatPlateExtension ext) {
+  std::vector<XfoilPolar> t;
+  for (const auto& p : paths) t.push_back(read_xfoil_polar(p));
+  return TabulatedPolar(std::move(t), ext);
+}
+
+}  // namespace flapsim::polar

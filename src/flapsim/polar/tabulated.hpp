@@ -1,0 +1,50 @@
+// A polar from XFOIL tables at several Reynolds numbers (paper section 2.2; AS6092 in
+// data/airfoils/).
+//
+// Interpolation: in each table, linear in alpha between its own nodes (a missing alpha is just
+// a wider interval; the table is used as is, never replaced by a fitted slope: the AS6092 polar
+// jumps near -3 deg). Between the two tables that bracket Re, linear in ln(Re) (section
+// properties vary roughly with powers of Re, so ln Re is the natural variable). At a tabulated
+// Re the table is returned exactly.
+// Beyond a table's alpha range: FlatPlateExtension (extension.hpp), counted. Re below the
+// smallest / above the largest tabulated Re: the edge table is used (no extrapolation in Re),
+// counted as re_below / re_above.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "flapsim/polar/extension.hpp"
+#include "flapsim/polar/polar.hpp"
+#include "flapsim/polar/xfoil_file.hpp"
+
+namespace flapsim::polar {
+
+class TabulatedPolar final : public Polar {
+ public:
+  /// tables: one per Re, any order; InputError if two share a Re or if Mach or Ncrit differ
+  /// between them (a mixed set), naming the files.
+  explicit TabulatedPolar(std::vector<XfoilPolar> tables, FlatPlateExtension ext = {});
+
+  /// The tables, sorted by Re.
+  const std::vector<XfoilPolar>& tables() const { return tables_; }
+  const FlatPlateExtension& extension() const { return ext_; }
+  double re_min() const { return tables_.front().re; }
+  double re_max() const { return tables_.back().re; }
+  std::string describe() const override;
+
+ private:
+  Lookup lookup(double alpha, double re) const override;
+  /// One table at alpha (rad); side = -1/0/+1 for below/inside/above its alpha range.
+  Coefficients table_at(std::size_t k, double alpha, int& side) const;
+
+  std::vector<XfoilPolar> tables_;
+  std::vector<double> cd0_;  ///< smallest C_D of each table (for the extension)
+  FlatPlateExtension ext_;
+};
+
+/// Reads the files (read_xfoil_polar) and builds the polar.
+TabulatedPolar load_tabulated_polar(const std::vector<std::string>& paths,
+                                    FlatPlateExtension ext = {});
+
+}  // namespace flapsim::polar

@@ -1,0 +1,2 @@
+flapsim_test(polar_tests SOURCES xfoil_file_test.cpp tabulated_test.cpp thin_airfoil_test.cpp
+  LIBS flapsim::polar)

@@ -1,0 +1,168 @@
+// Tabulated AS6092 polar: exact at the nodes, linear and continuous between them, linear in
+// ln Re between tables, gaps interpolated across, and every use of the extension counted.
+#include "flapsim/polar/tabulated.hpp"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/core/types.hpp"
+
+namespace flapsim::polar {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+const std::string kAirfoils = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
+const std::string kData = std::string(FLAPSIM_SOURCE_DIR) + "/tests/polar/data/";
+
+TabulatedPolar as6092() {
+  return load_tabulated_polar(
+      {kAirfoils + "as6092_Re100k_N9.pol", kAirfoils + "as6092_Re250k_N9.pol",
+       kAirfoils + "as6092_Re140k_N9.pol", kAirfoils + "as6092_Re180k_N9.pol"});
+}
+
+TEST(TabulatedPolar, ReturnsTabulatedValuesAtNodes) {
+  const TabulatedPolar p = as6092();
+  ASSERT_EQ(p.tables().size(), 4u);
+  EXPECT_EQ(p.re_min(), 1e5);
+  EXPECT_EQ(p.re_max(), 2.5e5);
+  for (const XfoilPolar& t : p.tables())
+    for (std::size_t i = 0; i < t.alpha.size(); ++i) {
+      const Coefficients c = p.at(t.alpha[i], t.re);
+      // At a node the interpolation weight is exactly 0 or 1: only round-off of one fused
+      // multiply-add separates the result from the table (1e-15 relative).
+      EXPECT_NEAR(c.cl, t.cl[i], 1e-14) << t.file << " row " << t.line[i];
+      EXPECT_NEAR(c.cd, t.cd[i], 1e-14) << t.file << " row " << t.line[i];
+      EXPECT_NEAR(c.cm, t.cm[i], 1e-14) << t.file << " row " << t.line[i];
+      EXPECT_FALSE(c.alpha_extended);
+      EXPECT_FALSE(c.re_outside);
+    }
+  EXPECT_EQ(p.usage().extended(), 0);
+  EXPECT_EQ(p.usage().re_below + p.usage().re_above, 0);
+}
+
+TEST(TabulatedPolar, LinearBetweenAlphaNodes) {
+  const TabulatedPolar p = as6092();
+  const XfoilPolar& t = p.tables()[2];  // 1.8e5
+  for (std::size_t i = 0; i + 1 < t.alpha.size(); ++i) {
+    const double a = 0.25 * t.alpha[i] + 0.75 * t.alpha[i + 1];
+    const Coefficients c = p.at(a, t.re);
+    EXPECT_NEAR(c.cl, 0.25 * t.cl[i] + 0.75 * t.cl[i + 1], 1e-13);
+    EXPECT_NEAR(c.cd, 0.25 * t.cd[i] + 0.75 * t.cd[i + 1], 1e-13);
+    EXPECT_NEAR(c.cm, 0.25 * t.cm[i] + 0.75 * t.cm[i + 1], 1e-13);
+  }
+}
+
+TEST(TabulatedPolar, ContinuousInAlphaAndRe) {
+  const TabulatedPolar p = as6092();
+  // Largest slope of any table, |dC/dalpha| per rad, bounds the change over a small step.
+  double smax = 0;
+  for (const XfoilPolar& t : p.tables())
+    for (std::size_t i = 0; i + 1 < t.alpha.size(); ++i)
+      for (const auto* v : {&t.cl, &t.cd, &t.cm})
+        smax = std::max(smax, std::abs((*v)[i + 1] - (*v)[i]) / (t.alpha[i + 1] - t.alpha[i]));
+  const double da = 1e-3 * kDegToRad;
+  for (double re : {1e5, 1.2e5, 1.8e5, 2.2e5}) {
+    Coefficients prev = p.at(-10 * kDegToRad, re);
+    for (double a = -10 * kDegToRad + da; a <= 16 * kDegToRad; a += da) {
+      const Coefficients c = p.at(a, re);
+      // Lipschitz bound with a factor 1.01 for round-off; a jump anywhere would exceed it.
+      ASSERT_LE(std::abs(c.cl - prev.cl), 1.01 * smax * da) << "Re " << re << " alpha " << a;
+      ASSERT_LE(std::abs(c.cd - prev.cd), 1.01 * smax * da);
+      ASSERT_LE(std::abs(c.cm - prev.cm), 1.01 * smax * da);
+      prev = c;
+    }
+  }
+  // Continuous in Re across a tabulated Re (1.4e5): both sides approach the table value.
+  const double a = 3 * kDegToRad;
+  const Coefficients at = p.at(a, 1.4e5);
+  EXPECT_NEAR(p.at(a, 1.4e5 * (1 - 1e-9)).cl, at.cl, 1e-8);
+  EXPECT_NEAR(p.at(a, 1.4e5 * (1 + 1e-9)).cl, at.cl, 1e-8);
+}
+
+TEST(TabulatedPolar, LinearInLogRe) {
+  const TabulatedPolar p = as6092();
+  const XfoilPolar& lo = p.tables()[2];  // 1.8e5
+  const XfoilPolar& hi = p.tables()[3];  // 2.5e5
+  ASSERT_EQ(lo.alpha.size(), hi.alpha.size());
+  const double re = std::sqrt(lo.re * hi.re);  // ln Re halfway
+  for (std::size_t i = 0; i < lo.alpha.size(); ++i) {
+    const Coefficients c = p.at(lo.alpha[i], re);
+    EXPECT_NEAR(c.cl, 0.5 * (lo.cl[i] + hi.cl[i]), 1e-12);
+    EXPECT_NEAR(c.cd, 0.5 * (lo.cd[i] + hi.cd[i]), 1e-12);
+  }
+}
+
+TEST(TabulatedPolar, GapIsInterpolatedAcross) {
+  const TabulatedPolar p = as6092();
+  // Re 1e5, alpha = -7.0 did not converge; neighbours -7.5 (-0.3331) and -6.5 (-0.3133).
+  const Coefficients c = p.at(-7.0 * kDegToRad, 1e5);
+  EXPECT_NEAR(c.cl, 0.5 * (-0.3331 - 0.3133), 1e-12);
+  EXPECT_NEAR(c.cd, 0.5 * (0.10241 + 0.09105), 1e-12);
+  EXPECT_FALSE(c.alpha_extended);
+}
+
+TEST(TabulatedPolar, UsesTableAcrossNegativeStall) {
+  const TabulatedPolar p = as6092();
+  // Between -2.5 deg (CL -0.0028) and -2.0 deg (0.2112) at Re 1e5: the jump of the lower-surface
+  // separation. A fitted slope (5.15/rad about alpha_L0 = -7.04 deg) would give 0.43 here.
+  const Coefficients c = p.at(-2.25 * kDegToRad, 1e5);
+  EXPECT_NEAR(c.cl, 0.5 * (-0.0028 + 0.2112), 1e-12);
+}
+
+TEST(TabulatedPolar, ExtensionIsCountedAndContinuous) {
+  const TabulatedPolar p = as6092();
+  const XfoilPolar& t = p.tables()[0];
+  // Just past the last node: counted, and equal to the edge value to first order.
+  const Coefficients e = p.at(16 * kDegToRad + 1e-9, 1e5);
+  EXPECT_TRUE(e.alpha_extended);
+  EXPECT_NEAR(e.cl, t.cl.back(), 1e-9);
+  EXPECT_NEAR(e.cd, t.cd.back(), 1e-9);
+  // Past the blend width (10 deg): pure flat plate, C_L = 2 sin a cos a, C_D = CD0 + 2 sin^2 a.
+  const double a = 40 * kDegToRad;
+  const Coefficients f = p.at(a, 1e5);
+  const double cd0 = *std::min_element(t.cd.begin(), t.cd.end());
+  EXPECT_NEAR(f.cl, 2 * std::sin(a) * std::cos(a), 1e-12);
+  EXPECT_NEAR(f.cd, cd0 + 2 * std::sin(a) * std::sin(a), 1e-12);
+  const Coefficients b = p.at(-30 * kDegToRad, 1.8e5);
+  EXPECT_TRUE(b.alpha_extended);
+  EXPECT_LT(b.cl, -0.5);  // flat plate at -30 deg: 2 sin cos = -0.87
+  const PolarUsage u = p.usage();
+  EXPECT_EQ(u.lookups, 3);
+  EXPECT_EQ(u.alpha_above, 2);
+  EXPECT_EQ(u.alpha_below, 1);
+  // Reynolds number outside 1e5..2.5e5: edge table, counted.
+  const Coefficients lo = p.at(2 * kDegToRad, 5e4);
+  EXPECT_TRUE(lo.re_outside);
+  EXPECT_EQ(lo.cl, p.at(2 * kDegToRad, 1e5).cl);
+  EXPECT_TRUE(p.at(2 * kDegToRad, 4e5).re_outside);
+  EXPECT_EQ(p.usage().re_below, 1);
+  EXPECT_EQ(p.usage().re_above, 1);
+  p.at(2 * kDegToRad, 2e5);
+  EXPECT_EQ(p.usage().re_below + p.usage().re_above, 2);
+  const_cast<TabulatedPolar&>(p).reset_usage();
+  EXPECT_EQ(p.usage().lookups, 0);
+}
+
+TEST(TabulatedPolar, MixedSetsAreInputErrors) {
+  EXPECT_THAT(
+      [] {
+        load_tabulated_polar({kData + "good_7col.pol", kData + "same_re_copy.pol"});
+      },
+      ::testing::ThrowsMessage<InputError>(AllOf(HasSubstr("same Reynolds number"),
+                                                 HasSubstr("good_7col.pol"),
+                                                 HasSubstr("same_re_copy.pol"))));
+  EXPECT_THAT(
+      [] {
+        load_tabulated_polar({kData + "good_7col.pol", kData + "ncrit5_re2e5.pol"});
+      },
+      ::testing::ThrowsMessage<InputError>(
+          AllOf(HasSubstr("Ncrit"), HasSubstr("ncrit5_re2e5.pol"))));
+}
+
+}  // namespace
+}  // namespace flapsim::polar
