@@ -61,6 +61,9 @@ class Schema {
   Schema& integers(const std::string& path, std::optional<std::vector<std::int64_t>> def,
                    int size, Range r, const std::string& doc);
 
+  /// Adds a fully specified key (throws std::logic_error if the path is already declared).
+  Schema& add_key(Key k) { return add(std::move(k)); }
+
   const std::vector<Key>& keys() const { return keys_; }
   const Key* find(const std::string& path) const;
 

@@ -1,0 +1,260 @@
+#include "flapsim/app/cli.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::app {
+
+namespace {
+
+constexpr const char* kMainFooter = R"(
+Examples:
+  flapsim run scenarios/default.toml                  run the default scenario into out/
+  flapsim run scenarios/ibis_fixed.toml --out runs/a --set vpm.h=0.02 --threads 2
+  flapsim validate --list                             list the validation cases
+  flapsim validate vortex-ring --json                 run one case, print its JSON record
+  flapsim describe vortex-ring > ring.toml            a commented template of a scenario kind
+  flapsim info                                        versions, build type, threads
+
+Exit codes: 0 ok, 1 a run or a validation case failed, 2 bad input.
+Outputs (run): OUT/summary.json, OUT/scenario.resolved.toml, OUT/timeseries.csv,
+OUT/fields/*.pvd (open in ParaView), OUT/plots/*.png.)";
+
+constexpr const char* kRunFooter = R"(
+A scenario file is TOML: `kind = "..."` names what to simulate, the other keys set its
+parameters (every key has a documented default: `flapsim describe KIND` lists them).
+Unknown keys, wrong types and out-of-range values are errors naming the file and line.
+
+Examples:
+  flapsim run scenarios/default.toml
+  flapsim run scenarios/validation/vortex-ring.toml --out out/ring --set ring.radius=0.5
+  flapsim run out/ring/scenario.resolved.toml --out out/ring-again    # repeat a run exactly
+
+Writes OUT/scenario.resolved.toml first, OUT/summary.json ("status": "running" until the run
+ends, then "ok" or "failed" with the reason), the time series, fields and plots.)";
+
+constexpr const char* kValidateFooter = R"(
+Each case is a scenario kind with a reference (analytic or published) and a tolerance; it runs
+on its defaults (see `flapsim describe CASE`). The exit code is 0 only if every case passed.
+
+Examples:
+  flapsim validate --list
+  flapsim validate poisson-blob vortex-ring
+  flapsim validate --all --json > validation.jsonl
+  flapsim validate vortex-ring --set ring.core=0.1 --out out/ring-check
+
+--json prints one line per case:
+  {"case": NAME, "passed": bool, "metrics": {...}, "reference": {...}, "wall_s": x})";
+
+void print_input_error(const std::exception& e) {
+  std::cerr << "flapsim: error: " << e.what() << "\n";
+}
+
+int cmd_run(const std::string& file, const std::vector<std::string>& sets, RunOptions opt) {
+  const scenario::Scenario sc = scenario::load_scenario(file, sets);
+  spdlog::info("running '{}' (kind {}) into {}/ on {} threads", file, sc.kind->name, opt.out_dir,
+               resolve_threads(opt.threads));
+  RunReport rep = run_scenario(sc, opt);
+  if (rep.status != "ok") {
+    std::cerr << "flapsim: error: " << rep.reason << "\n"
+              << "flapsim: the run failed; " << opt.out_dir
+              << "/summary.json records \"status\": \"failed\"\n";
+    return rep.exit_code;
+  }
+  std::cout << "flapsim: " << sc.kind->name << " finished in " << rep.wall_s << " s -> "
+            << opt.out_dir << "/\n";
+  for (const auto& [k, v] : rep.result.headline.items()) std::cout << "  " << k << " = " << v.dump() << "\n";
+  if (sc.kind->validation) {
+    std::cout << "  validation: " << (rep.result.passed ? "PASSED" : "FAILED") << "\n";
+    for (const auto& [k, v] : rep.result.metrics.items())
+      std::cout << "    " << k << " = " << v.dump() << "\n";
+  }
+  std::cout << "  open " << opt.out_dir << "/fields/*.pvd in ParaView; plots in " << opt.out_dir
+            << "/plots/\n";
+  return rep.exit_code;
+}
+
+int cmd_validate(std::vector<std::string> cases, bool all, bool json, bool list,
+                 const std::vector<std::string>& sets, RunOptions opt) {
+  if (list) {
+    for (const auto* k : scenario::kinds())
+      if (k->validation) std::cout << k->name << "\t" << k->summary << "\n";
+    return 0;
+  }
+  if (all) {
+    cases.clear();
+    for (const auto* k : scenario::kinds())
+      if (k->validation) cases.push_back(k->name);
+  }
+  if (cases.empty())
+    throw InputError("validate", "name one or more cases, or --all (flapsim validate --list)");
+  std::vector<scenario::Scenario> scs;  // check every name and override before running any
+  for (const auto& c : cases) {
+    const scenario::Kind* k = scenario::find_kind(c);
+    if (!k || !k->validation) throw InputError("validate", "unknown validation case '" + c + "' (flapsim validate --list)");
+    scs.push_back(scenario::default_scenario(*k, sets));
+  }
+  const std::string base = opt.out_dir;
+  int failed = 0;
+  for (const auto& sc : scs) {
+    opt.out_dir = base + "/" + sc.kind->name;
+    RunReport rep = run_scenario(sc, opt);
+    const bool passed = rep.status == "ok" && rep.result.passed;
+    failed += passed ? 0 : 1;
+    if (json) {
+      nlohmann::json j{{"case", sc.kind->name},          {"passed", passed},
+                       {"metrics", rep.result.metrics}, {"reference", rep.result.reference},
+                       {"wall_s", rep.wall_s}};
+      if (rep.status != "ok") j["error"] = rep.reason;
+      std::cout << j.dump() << std::endl;
+    } else {
+      std::cout << (passed ? "PASS " : "FAIL ") << sc.kind->name << "  (" << rep.wall_s << " s)";
+      if (rep.status != "ok") std::cout << "  error: " << rep.reason;
+      std::cout << "\n";
+      for (const auto& [k, v] : rep.result.metrics.items())
+        std::cout << "    " << k << " = " << v.dump() << "\n";
+    }
+  }
+  if (!json) std::cout << (scs.size() - failed) << " passed, " << failed << " failed\n";
+  return failed ? 1 : 0;
+}
+
+int cmd_describe(const std::string& name) {
+  if (name.empty()) {
+    for (const auto* k : scenario::kinds())
+      std::cout << k->name << (k->validation ? "  [validation]" : "") << "\t" << k->summary << "\n";
+    return 0;
+  }
+  const scenario::Kind* k = scenario::find_kind(name);
+  if (!k) throw InputError("describe", "unknown scenario kind '" + name + "' (flapsim describe lists them)");
+  std::cout << scenario::describe_kind(*k);
+  return 0;
+}
+
+int cmd_export_mjcf(const std::string& file, const std::vector<std::string>& sets,
+                    const std::string& out) {
+  const scenario::Scenario sc = scenario::load_scenario(file, sets);
+  if (!sc.kind->export_mjcf)
+    throw InputError(file, "scenario kind '" + sc.kind->name + "' holds no multibody model to export");
+  const std::string xml = sc.kind->export_mjcf(sc.params);
+  if (out.empty() || out == "-") {
+    std::cout << xml;
+  } else {
+    std::ofstream f(out);
+    f << xml;
+    if (!f) throw RunError(-1, "I/O", "cannot write " + out);
+    std::cerr << "flapsim: wrote " << out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"flapsim: simulator of controlled flapping bird flight (multibody bird + vortex "
+               "particle-mesh flow with immersed lifting lines)",
+               "flapsim"};
+  app.footer(kMainFooter);
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "log level on stderr: debug, info, warn, error")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
+
+  RunOptions ropt;
+  std::string file;
+  std::vector<std::string> sets;
+  auto* run = app.add_subcommand("run", "run a scenario file into an output folder");
+  run->footer(kRunFooter);
+  run->add_option("scenario", file, "scenario file (TOML)")->required();
+  run->add_option("-o,--out", ropt.out_dir, "output folder (created; files in it are replaced)")
+      ->capture_default_str();
+  run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  run->add_option("-j,--threads", ropt.threads, "threads (default: all cores)");
+  run->add_flag("-q,--quiet", ropt.quiet, "no progress line");
+  bool no_plots = false;
+  run->add_flag("--no-plots", no_plots, "do not draw PNGs");
+
+  RunOptions vopt;
+  vopt.out_dir = "out/validate";
+  vopt.plots = false;
+  std::vector<std::string> cases, vsets;
+  bool all = false, json = false, list = false, vplots = false;
+  auto* val = app.add_subcommand("validate", "run built-in validation cases against their references");
+  val->footer(kValidateFooter);
+  val->add_option("cases", cases, "case names (flapsim validate --list)");
+  val->add_flag("--all", all, "run every validation case");
+  val->add_flag("--json", json, "one JSON object per case on stdout");
+  val->add_flag("--list", list, "list the cases and exit");
+  val->add_flag("--quick", vopt.quick, "smallest resolutions only (cases that support it)");
+  val->add_option("--set", vsets, "override a key of the case(s)");
+  val->add_option("-o,--out", vopt.out_dir, "folder for the cases' outputs (one subfolder each)")
+      ->capture_default_str();
+  val->add_option("-j,--threads", vopt.threads, "threads (default: all cores)");
+  val->add_flag("--plots", vplots, "draw PNGs for each case");
+  val->add_flag("-q,--quiet", vopt.quiet, "no progress line");
+
+  std::string kind_name;
+  auto* desc = app.add_subcommand("describe", "print a commented scenario template of a kind (no argument: list kinds)");
+  desc->add_option("kind", kind_name, "scenario kind");
+  desc->footer("\nExample:\n  flapsim describe vortex-ring > my-ring.toml   # edit, then flapsim run my-ring.toml");
+
+  int info_threads = 0;
+  auto* info = app.add_subcommand("info", "version, build type, library versions, threads");
+  info->add_option("-j,--threads", info_threads, "threads a run would use (default: all cores)");
+  info->footer("\nExample:\n  flapsim info");
+
+  std::string mjcf_file, mjcf_out;
+  std::vector<std::string> msets;
+  auto* mj = app.add_subcommand("export-mjcf", "write the bird's rigid skeleton as a MuJoCo MJCF file");
+  mj->add_option("scenario", mjcf_file, "scenario file (TOML) of a kind with a multibody model")->required();
+  mj->add_option("-o,--out", mjcf_out, "output file (default: stdout)");
+  mj->add_option("--set", msets, "override a key");
+  mj->footer("\nExample:\n  flapsim export-mjcf scenarios/ibis_gait.toml -o ibis.xml   # then: simulate ibis.xml (MuJoCo)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  spdlog::set_default_logger(spdlog::stderr_color_mt("flapsim"));
+  spdlog::set_pattern("flapsim: %l: %v");
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  try {
+    if (*run) {
+      ropt.plots = !no_plots;
+      return cmd_run(file, sets, ropt);
+    }
+    if (*val) {
+      vopt.plots = vplots;
+      return cmd_validate(cases, all, json, list, vsets, vopt);
+    }
+    if (*desc) return cmd_describe(kind_name);
+    if (*info) {
+      std::cout << info_text(resolve_threads(info_threads));
+      return 0;
+    }
+    if (*mj) return cmd_export_mjcf(mjcf_file, msets, mjcf_out);
+  } catch (const InputError& e) {
+    print_input_error(e);
+    return 2;
+  } catch (const RunError& e) {
+    std::cerr << "flapsim: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "flapsim: error: internal: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace flapsim::app

@@ -1,0 +1,45 @@
+// The flapsim command line: run, validate, describe, info, export-mjcf.
+//
+// Exit codes: 0 success (and all validation cases passed), 1 a run failed (NaN, blow-up, I/O)
+// or a validation case failed, 2 bad input ("flapsim: error: <file>:<line>: <what>").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "flapsim/scenario/parse.hpp"
+
+namespace flapsim::app {
+
+/// Entry point (also called in-process by the tests).
+int main(int argc, char** argv);
+
+struct RunOptions {
+  std::string out_dir = "out";
+  int threads = 0;           ///< 0 = all cores
+  bool quiet = false;
+  bool plots = true;         ///< run tools/plot.py (and the kind's plot scripts) afterwards
+  bool quick = false;        ///< validate --quick
+  bool print_headline = true;
+};
+
+struct RunReport {
+  int exit_code = 0;         ///< 0 ok, 1 failed, 2 bad input found while building models
+  double wall_s = 0;
+  scenario::Result result;
+  std::string status;        ///< "ok" or "failed"
+  std::string reason;        ///< why it failed
+};
+
+/// Runs a parsed scenario into opt.out_dir: writes scenario.resolved.toml, summary.json
+/// ("status": "running" at start, "ok" or "failed" at the end), and whatever the kind writes.
+RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt);
+
+/// Text of `flapsim info`.
+std::string info_text(int threads);
+/// Number of threads to use: n > 0 as given, else all cores.
+int resolve_threads(int n);
+/// Folder holding tools/ and scenarios/ (the source tree, or $FLAPSIM_HOME).
+std::string home_dir();
+
+}  // namespace flapsim::app

@@ -1,0 +1,125 @@
+// Running one scenario into its output folder, with the error convention of cli.hpp.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <spdlog/spdlog.h>
+
+#include "flapsim/app/cli.hpp"
+#include "flapsim/core/error.hpp"
+#include "flapsim/io/output.hpp"
+
+namespace fs = std::filesystem;
+
+namespace flapsim::app {
+
+namespace {
+
+std::string iso_now() {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+/// Runs the plot scripts; returns the list of problems (empty when all went well).
+std::vector<std::string> run_plots(const scenario::Kind& kind, const std::string& out_dir) {
+  std::vector<std::string> problems;
+  const std::string python = "/usr/bin/python3";  // Debian's, which has python3-matplotlib
+  if (!fs::exists(python)) return {"no /usr/bin/python3: plots not drawn"};
+  std::vector<std::string> scripts{"plot.py"};
+  scripts.insert(scripts.end(), kind.plot_scripts.begin(), kind.plot_scripts.end());
+  for (const auto& s : scripts) {
+    const std::string script = (fs::path(home_dir()) / "tools" / s).string();
+    if (!fs::exists(script)) {
+      problems.push_back("plot script not found: " + script);
+      continue;
+    }
+    const std::string cmd = python + " " + shell_quote(script) + " " + shell_quote(out_dir) +
+                            " > " + shell_quote(out_dir + "/plots.log") + " 2>&1";
+    if (std::system(cmd.c_str()) != 0)
+      problems.push_back(s + " failed (see " + out_dir + "/plots.log)");
+  }
+  return problems;
+}
+
+}  // namespace
+
+RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const scenario::Kind& kind = *sc.kind;
+  RunReport rep;
+  const int threads = resolve_threads(opt.threads);
+  omp_set_num_threads(threads);
+
+  io::Output out(opt.out_dir);
+  {
+    std::ofstream f(out.path("scenario.resolved.toml"));
+    f << scenario::resolved_toml(kind, sc.params);
+    if (!f) throw RunError(-1, "I/O", "cannot write " + out.path("scenario.resolved.toml"));
+  }
+  auto& s = out.summary();
+  s["program"] = "flapsim " FLAPSIM_VERSION;
+  s["build_type"] = FLAPSIM_BUILD_TYPE;
+  s["kind"] = kind.name;
+  s["title"] = sc.params.string("title");
+  s["scenario_file"] = sc.params.file();
+  s["resolved_scenario"] = "scenario.resolved.toml";
+  s["threads"] = threads;
+  s["started_utc"] = iso_now();
+  s["status"] = "running";  // a folder whose summary still says this is not a finished result
+  out.write_summary();
+
+  io::Progress progress(!opt.quiet);
+  scenario::RunContext ctx{out, progress, threads, opt.quick, {}};
+  try {
+    kind.run(sc.params, ctx);
+    rep.status = "ok";
+  } catch (const InputError& e) {
+    rep.status = "failed", rep.reason = e.what(), rep.exit_code = 2;
+  } catch (const RunError& e) {
+    rep.status = "failed", rep.reason = e.what(), rep.exit_code = 1;
+  } catch (const std::exception& e) {
+    rep.status = "failed", rep.reason = std::string("internal error: ") + e.what();
+    rep.exit_code = 1;
+  }
+  progress.finish();
+  rep.result = ctx.result;
+  rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  s["status"] = rep.status;
+  if (!rep.reason.empty()) s["reason"] = rep.reason;
+  s["wall_s"] = rep.wall_s;
+  if (rep.status == "ok") {
+    s["results"] = ctx.result.headline;
+    if (kind.validation)
+      s["validation"] = {{"passed", ctx.result.passed},
+                         {"metrics", ctx.result.metrics},
+                         {"reference", ctx.result.reference}};
+    else if (!ctx.result.metrics.empty())
+      s["metrics"] = ctx.result.metrics;
+  }
+  out.write_summary();
+
+  if (rep.status == "ok" && opt.plots) {
+    auto problems = run_plots(kind, out.dir());
+    s["plots"] = problems.empty() ? nlohmann::json("plots/") : nlohmann::json(problems);
+    for (const auto& p : problems) spdlog::warn("{}", p);
+    out.write_summary();
+  }
+  if (rep.status == "ok" && kind.validation && !ctx.result.passed) rep.exit_code = 1;
+  return rep;
+}
+
+}  // namespace flapsim::app

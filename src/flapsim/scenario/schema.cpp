@@ -1,0 +1,108 @@
+#include "flapsim/scenario/schema.hpp"
+
+#include <stdexcept>
+
+namespace flapsim::scenario {
+
+Schema& Schema::add(Key k) {
+  for (const Key& e : keys_)
+    if (e.path == k.path) throw std::logic_error("schema: key declared twice: " + k.path);
+  keys_.push_back(std::move(k));
+  return *this;
+}
+
+Schema& Schema::real(const std::string& path, std::optional<double> def, Range r,
+                     const std::string& unit, const std::string& doc) {
+  Key k{path, Type::Double, std::nullopt, r.min, r.max, r.min_exclusive, {}, -1, unit, doc};
+  if (def) k.def = *def;
+  return add(std::move(k));
+}
+
+Schema& Schema::integer(const std::string& path, std::optional<std::int64_t> def, Range r,
+                        const std::string& doc) {
+  Key k{path, Type::Int, std::nullopt, r.min, r.max, r.min_exclusive, {}, -1, "", doc};
+  if (def) k.def = *def;
+  return add(std::move(k));
+}
+
+Schema& Schema::boolean(const std::string& path, std::optional<bool> def, const std::string& doc) {
+  Key k{path, Type::Bool, std::nullopt, -1e300, 1e300, false, {}, -1, "", doc};
+  if (def) k.def = *def;
+  return add(std::move(k));
+}
+
+Schema& Schema::string(const std::string& path, std::optional<std::string> def,
+                       std::vector<std::string> choices, const std::string& doc) {
+  Key k{path, Type::String, std::nullopt, -1e300, 1e300, false, std::move(choices), -1, "", doc};
+  if (def) k.def = *def;
+  return add(std::move(k));
+}
+
+Schema& Schema::reals(const std::string& path, std::optional<std::vector<double>> def, int size,
+                      Range r, const std::string& unit, const std::string& doc) {
+  Key k{path, Type::DoubleArray, std::nullopt, r.min, r.max, r.min_exclusive, {}, size, unit, doc};
+  if (def) k.def = *def;
+  return add(std::move(k));
+}
+
+Schema& Schema::integers(const std::string& path, std::optional<std::vector<std::int64_t>> def,
+                         int size, Range r, const std::string& doc) {
+  Key k{path, Type::IntArray, std::nullopt, r.min, r.max, r.min_exclusive, {}, size, "", doc};
+  if (def) k.def = *def;
+  return add(std::move(k));
+}
+
+const Key* Schema::find(const std::string& path) const {
+  for (const Key& k : keys_)
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Params
+
+const Value& Params::get(const std::string& path) const {
+  auto it = values_.find(path);
+  if (it == values_.end())
+    throw std::logic_error("scenario parameter not in schema (program error): " + path);
+  return it->second;
+}
+
+namespace {
+template <class T>
+const T& typed(const Value& v, const std::string& path, const char* want) {
+  if (const T* p = std::get_if<T>(&v)) return *p;
+  throw std::logic_error("scenario parameter " + path + " is not " + want + " (program error)");
+}
+}  // namespace
+
+double Params::real(const std::string& path) const {
+  return typed<double>(get(path), path, "a real");
+}
+std::int64_t Params::integer(const std::string& path) const {
+  return typed<std::int64_t>(get(path), path, "an integer");
+}
+bool Params::boolean(const std::string& path) const {
+  return typed<bool>(get(path), path, "a boolean");
+}
+const std::string& Params::string(const std::string& path) const {
+  return typed<std::string>(get(path), path, "a string");
+}
+const std::vector<double>& Params::reals(const std::string& path) const {
+  return typed<std::vector<double>>(get(path), path, "an array of reals");
+}
+const std::vector<std::int64_t>& Params::integers(const std::string& path) const {
+  return typed<std::vector<std::int64_t>>(get(path), path, "an array of integers");
+}
+
+std::string Params::where(const std::string& path) const {
+  auto it = where_.find(path);
+  return it == where_.end() ? std::string("default") : it->second;
+}
+
+void Params::set(const std::string& path, Value v, std::string where) {
+  values_[path] = std::move(v);
+  where_[path] = std::move(where);
+}
+
+}  // namespace flapsim::scenario
