@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  spdlog::set_default_logger(spdlog::stderr_color_mt("flapsim"));
+  if (!spdlog::get("flapsim")) spdlog::set_default_logger(spdlog::stderr_color_mt("flapsim"));
   spdlog::set_pattern("flapsim: %l: %v");
   spdlog::set_level(spdlog::level::from_str(log_level));
 

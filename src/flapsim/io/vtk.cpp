@@ -4,6 +4,7 @@
 // the first byte after the '_' marker.
 #include "flapsim/io/vtk.hpp"
 
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,17 @@ Block int_block(const std::vector<T>& v) {
   std::memcpy(b.bytes.data(), &nbytes, sizeof nbytes);
   if (nbytes) std::memcpy(b.bytes.data() + sizeof nbytes, v.data(), nbytes);
   return b;
+}
+
+/// Shortest text that reads back to the same double (std::to_chars).
+std::string num(double x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+std::string triple(const std::array<double, 3>& a) {
+  return num(a[0]) + " " + num(a[1]) + " " + num(a[2]);
 }
 
 const char* type_name(Precision p) { return p == Precision::Float32 ? "Float32" : "Float64"; }
@@ -109,14 +121,12 @@ void write_vti(const std::string& path, const ImageData& img, Precision prec) {
                 "ImageData needs positive point counts");
   Appended app;
   std::ostringstream os;
-  os.precision(17);
   os << header("ImageData");
   const std::string extent = "0 " + std::to_string(img.points[0] - 1) + " 0 " +
                              std::to_string(img.points[1] - 1) + " 0 " +
                              std::to_string(img.points[2] - 1);
-  os << " <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << img.origin[0] << " "
-     << img.origin[1] << " " << img.origin[2] << "\" Spacing=\"" << img.spacing[0] << " "
-     << img.spacing[1] << " " << img.spacing[2] << "\">\n";
+  os << " <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << triple(img.origin)
+     << "\" Spacing=\"" << triple(img.spacing) << "\">\n";
   os << "  <Piece Extent=\"" << extent << "\">\n   <PointData>\n";
   for (const auto& a : img.point_data) {
     check_array(a, count);

@@ -183,6 +183,9 @@ void walk(const Schema& schema, const toml::table& t, const std::string& prefix,
       params.set(path, to_value(*k, node, where), where);
     } else if (node.is_table() && is_table_prefix(schema, path)) {
       walk(schema, *node.as_table(), path, name, params);
+    } else if (node.is_table()) {
+      throw InputError(where, "unknown table [" + path + "] " +
+                                  unknown_key_message(schema, path).substr(13 + path.size()));
     } else {
       throw InputError(where, unknown_key_message(schema, path));
     }

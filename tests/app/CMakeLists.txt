@@ -1,0 +1,1 @@
+flapsim_test(app_tests SOURCES cli_test.cpp LIBS flapsim::app)

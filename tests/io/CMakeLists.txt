@@ -1,0 +1,1 @@
+flapsim_test(io_tests SOURCES vtk_test.cpp csv_test.cpp LIBS flapsim::io)

@@ -1,0 +1,1 @@
+flapsim_test(scenario_tests SOURCES scenario_test.cpp LIBS flapsim::scenario)
