@@ -4,3 +4,11 @@ file(GLOB validation_cmakes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmak
 foreach(f IN LISTS validation_cmakes)
   include(${f})
 endforeach()
+
+# Every scenario file shipped in scenarios/ parses against its kind's schema.
+file(GLOB_RECURSE shipped_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
+if(shipped_scenarios)
+  add_test(NAME scenarios.parse COMMAND flapsim check ${shipped_scenarios}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenarios.parse PROPERTIES LABELS "unit")
+endif()

@@ -139,6 +139,14 @@ int cmd_describe(const std::string& name) {
   return 0;
 }
 
+int cmd_check(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  for (const auto& f : files) {
+    const scenario::Scenario sc = scenario::load_scenario(f, sets);
+    std::cout << f << ": ok (kind " << sc.kind->name << ")\n";
+  }
+  return 0;
+}
+
 int cmd_export_mjcf(const std::string& file, const std::vector<std::string>& sets,
                     const std::string& out) {
   const scenario::Scenario sc = scenario::load_scenario(file, sets);
@@ -211,6 +219,12 @@ int main(int argc, char** argv) {
   info->add_option("-j,--threads", info_threads, "threads a run would use (default: all cores)");
   info->footer("\nExample:\n  flapsim info");
 
+  std::vector<std::string> check_files, csets;
+  auto* chk = app.add_subcommand("check", "validate scenario files without running them");
+  chk->add_option("scenarios", check_files, "scenario files (TOML)")->required();
+  chk->add_option("--set", csets, "override a key");
+  chk->footer("\nExample:\n  flapsim check scenarios/*.toml   # exit 2 with file:line: problem at the first bad one");
+
   std::string mjcf_file, mjcf_out;
   std::vector<std::string> msets;
   auto* mj = app.add_subcommand("export-mjcf", "write the bird's rigid skeleton as a MuJoCo MJCF file");
@@ -244,6 +258,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*mj) return cmd_export_mjcf(mjcf_file, msets, mjcf_out);
+    if (*chk) return cmd_check(check_files, csets);
   } catch (const InputError& e) {
     print_input_error(e);
     return 2;
