@@ -1,0 +1,187 @@
+#include "flapsim/vpm/interp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::vpm {
+
+namespace {
+
+// Node indices of a 1-D stencil along one axis; valid[b] false for nodes outside an unbounded
+// grid.
+struct Axis {
+  int idx[6];
+  bool valid[6];
+};
+
+inline Axis axis_nodes(int i0, int m, int n, bool periodic) {
+  Axis ax;
+  for (int b = 0; b < m; ++b) {
+    int i = i0 + b;
+    if (periodic) {
+      i %= n;
+      if (i < 0) i += n;
+      ax.idx[b] = i;
+      ax.valid[b] = true;
+    } else {
+      ax.idx[b] = i;
+      ax.valid[b] = (i >= 0 && i < n);
+    }
+  }
+  return ax;
+}
+
+}  // namespace
+
+Interpolator::Interpolator(const Grid& grid, std::array<bool, 3> periodic, Kernel kernel)
+    : grid_(grid), periodic_(periodic), kernel_(kernel) {
+  for (int a = 0; a < 3; ++a) FLAPSIM_CHECK(grid_.n[a] >= 1, "grid must have nodes on every axis");
+  FLAPSIM_CHECK(grid_.h > 0, "grid spacing must be positive");
+}
+
+double Interpolator::wrap(int a, double xa) const {
+  if (!periodic_[a]) return xa;
+  const double L = grid_.n[a] * grid_.h;
+  double s = std::fmod(xa - grid_.origin[a], L);
+  if (s < 0) s += L;
+  if (s >= L) s -= L;  // fmod round-off
+  return grid_.origin[a] + s;
+}
+
+bool Interpolator::inside(const std::array<double, 3>& x) const {
+  const int m = kernel_support(kernel_);
+  const int half = m / 2;
+  for (int a = 0; a < 3; ++a) {
+    if (periodic_[a]) continue;
+    const double s = (x[a] - grid_.origin[a]) / grid_.h;
+    if (!std::isfinite(s)) return false;
+    const double fl = std::floor(s);
+    const double i0 = fl - (half - 1);
+    if (i0 < 0 || i0 + m - 1 > grid_.n[a] - 1) return false;
+  }
+  return true;
+}
+
+void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) {
+  const std::size_t nn = static_cast<std::size_t>(grid_.n[0]) * grid_.n[1] * grid_.n[2];
+  for (int c = 0; c < 3; ++c) {
+    if (!accumulate || omega.c[c].size() != nn) omega.c[c].assign(nn, 0.0);
+  }
+  const int m = kernel_support(kernel_);
+  const int nz = grid_.n[2];
+  const std::size_t np = p.size();
+  const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
+
+  // Counting sort of the particles by z block (stable: keeps the particle order in a block).
+  const int nblocks = (nz + m - 1) / m;
+  block_of_.resize(np);
+  block_start_.assign(static_cast<std::size_t>(nblocks) + 1, 0);
+  for (std::size_t q = 0; q < np; ++q) {
+    const double s = (p.x[2][q] - grid_.origin[2]) / grid_.h;
+    int i0 = static_cast<int>(std::floor(s)) - (m / 2 - 1);
+    if (periodic_[2]) {
+      i0 %= nz;
+      if (i0 < 0) i0 += nz;
+    } else {
+      i0 = std::clamp(i0, 0, nz - 1);
+    }
+    const int b = i0 / m;
+    block_of_[q] = b;
+    ++block_start_[static_cast<std::size_t>(b) + 1];
+  }
+  for (int b = 0; b < nblocks; ++b) block_start_[b + 1] += block_start_[b];
+  order_.resize(np);
+  {
+    std::vector<std::size_t> fill(block_start_.begin(), block_start_.end() - 1);
+    for (std::size_t q = 0; q < np; ++q) order_[fill[block_of_[q]]++] = q;
+  }
+
+  const int n0 = grid_.n[0], n1 = grid_.n[1];
+  auto scatter_block = [&](int b) {
+    for (std::size_t r = block_start_[b]; r < block_start_[b + 1]; ++r) {
+      const std::size_t q = order_[r];
+      Stencil1 st[3];
+      Axis ax[3];
+      for (int a = 0; a < 3; ++a) {
+        st[a] = stencil1(kernel_, (p.x[a][q] - grid_.origin[a]) / grid_.h);
+        ax[a] = axis_nodes(st[a].i0, m, grid_.n[a], periodic_[a]);
+      }
+      const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
+                   a2 = p.alpha[2][q] * inv_h3;
+      for (int kk = 0; kk < m; ++kk) {
+        if (!ax[2].valid[kk]) continue;
+        const double wz = st[2].w[kk];
+        for (int jj = 0; jj < m; ++jj) {
+          if (!ax[1].valid[jj]) continue;
+          const double wyz = st[1].w[jj] * wz;
+          const std::size_t row = static_cast<std::size_t>(n0) *
+                                  (ax[1].idx[jj] + static_cast<std::size_t>(n1) * ax[2].idx[kk]);
+          for (int ii = 0; ii < m; ++ii) {
+            if (!ax[0].valid[ii]) continue;
+            const double w = st[0].w[ii] * wyz;
+            const std::size_t id = row + ax[0].idx[ii];
+            omega.c[0][id] += w * a0;
+            omega.c[1][id] += w * a1;
+            omega.c[2][id] += w * a2;
+          }
+        }
+      }
+    }
+  };
+
+  // Blocks of the same parity write disjoint z slabs (a block's particles write into it and the
+  // next block), except through the periodic wrap when the blocks do not tile the period evenly:
+  // then everything runs serially (still one fixed order).
+  const bool phased = !(periodic_[2] && (nz % m != 0 || nblocks % 2 != 0)) && nblocks > 1;
+  if (!phased) {
+    for (int b = 0; b < nblocks; ++b) scatter_block(b);
+    return;
+  }
+  for (int parity = 0; parity < 2; ++parity) {
+    const int count = (nblocks - parity + 1) / 2;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int t = 0; t < count; ++t) scatter_block(parity + 2 * t);
+  }
+}
+
+void Interpolator::m2p(const std::vector<const double*>& fields,
+                       const std::array<const double*, 3>& x, std::size_t npoints,
+                       const std::vector<double*>& out) const {
+  FLAPSIM_CHECK(fields.size() == out.size(), "m2p: one output per field");
+  const int nf = static_cast<int>(fields.size());
+  FLAPSIM_CHECK(nf <= 16, "m2p: at most 16 fields at once");
+  const int m = kernel_support(kernel_);
+  const int n0 = grid_.n[0], n1 = grid_.n[1];
+  const long long np = static_cast<long long>(npoints);
+#pragma omp parallel for schedule(static)
+  for (long long q = 0; q < np; ++q) {
+    Stencil1 st[3];
+    Axis ax[3];
+    for (int a = 0; a < 3; ++a) {
+      st[a] = stencil1(kernel_, (x[a][q] - grid_.origin[a]) / grid_.h);
+      ax[a] = axis_nodes(st[a].i0, m, grid_.n[a], periodic_[a]);
+    }
+    double acc[16] = {};
+    for (int kk = 0; kk < m; ++kk) {
+      if (!ax[2].valid[kk]) continue;
+      const double wz = st[2].w[kk];
+      for (int jj = 0; jj < m; ++jj) {
+        if (!ax[1].valid[jj]) continue;
+        const double wyz = st[1].w[jj] * wz;
+        const std::size_t row = static_cast<std::size_t>(n0) *
+                                (ax[1].idx[jj] + static_cast<std::size_t>(n1) * ax[2].idx[kk]);
+        for (int ii = 0; ii < m; ++ii) {
+          if (!ax[0].valid[ii]) continue;
+          const double w = st[0].w[ii] * wyz;
+          const std::size_t id = row + ax[0].idx[ii];
+          for (int f = 0; f < nf; ++f) acc[f] += w * fields[f][id];
+        }
+      }
+    }
+    for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
+  }
+}
+
+}  // namespace flapsim::vpm

@@ -1,0 +1,114 @@
+// VpmSolver: the vortex particle-mesh flow solver (paper section 2.2, eq. 1-4), for users.
+//
+// State: vortex particles (particles.hpp) in the domain frame D, which translates at U0 in +X;
+// the free stream u_inf (e.g. (-U0, 0, 0)) is part of every velocity this class returns.
+// One step(dt) = three stages of Williamson's low-storage RK3 on eq. 2-3; each stage does
+//   P2M (interp.hpp) -> omega on the grid (+ bound vorticity) -> u = PoissonSolver::velocity
+//   (poisson.hpp) + u_inf -> rhs = (grad u).omega_wake + nu lap omega_wake (stencil.hpp) ->
+//   M2P of u and rhs -> dx_p/dt = u, dalpha_p/dt = V_p rhs.
+// Then: outflow damping (options.outflow), removal of particles leaving an unbounded edge,
+// remeshing every remesh_interval steps (dropping particles below drop_threshold * max|alpha|),
+// the regularisation filter every filter_interval steps, reprojection every reproject_interval
+// steps (reproject.hpp), one Poisson solve of the new wake, and the diagnostics.
+// Cost per step: 3 vector Poisson solves (+1 when the bound vorticity was changed; +1 on
+// reprojection steps), 3 P2M and 3 M2P, 3 stretching/diffusion sweeps.
+//
+// Bound vorticity (set_bound_vorticity): held by immersed lifting lines during the next step.
+// It is added to the grid vorticity for every velocity solve of the step (it induces velocity
+// on the wake) but is neither advected, stretched nor diffused, and the next step forgets it
+// unless it is set again. Sampling (Include):
+//   WakeOnly: u_inf + velocity of the free (particle) vorticity only -- what a lifting line
+//             needs, since sampling its own smoothed bound vorticity adds a spurious
+//             self-induction (DESIGN.md "The lifting line in the particle flow"); the line then
+//             adds the other segments' induction itself;
+//   All:      u_inf + wake + bound vorticity (what the flow sees).
+// Cost: the wake velocity of the current state is computed at the end of each step (and after
+// add_particles, on first use: one solve); the bound velocity costs one solve on first use
+// after set_bound_vorticity and is reused by the next step's first stage. Each sample then costs
+// one M2P gather (64 nodes for M4') per point; a gradient sample 64 finite-difference gradients.
+//
+// Errors: NaN, or dt * max|grad u| above options.lcfl_blowup, throws RunError(step, quantity,
+// ...). dt * max|grad u| above options.lcfl_limit is counted (cfl_violations(), and in the
+// diagnostics) and the run goes on. Threads: OpenMP (omp_get_max_threads()); results are
+// bit-identical for a given thread count (FftPlanner::Estimate) and equal to round-off across
+// thread counts.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "flapsim/core/types.hpp"
+#include "flapsim/vpm/diagnostics.hpp"
+#include "flapsim/vpm/grid.hpp"
+#include "flapsim/vpm/options.hpp"
+#include "flapsim/vpm/particles.hpp"
+
+namespace flapsim::vpm {
+
+enum class Include { WakeOnly, All };
+
+class VpmSolver {
+ public:
+  explicit VpmSolver(const VpmOptions& options);  ///< throws InputError on bad options
+  ~VpmSolver();
+  VpmSolver(const VpmSolver&) = delete;
+  VpmSolver& operator=(const VpmSolver&) = delete;
+
+  // ---- vorticity sources ---------------------------------------------------------------
+  /// Adds particles at x_D (m) with strengths alpha (m^3/s). smoothing = 0: point particles
+  /// (interpolated by the P2M kernel; volume h^3). smoothing = eps > 0 (m): each strength is
+  /// spread over the nodes within 3 eps with Gaussian weights exp(-r^2/eps^2) normalised to sum
+  /// 1 (so int omega is exact), and particles are created at those nodes. Every point must lie
+  /// inside the grid (kernel support) in the unbounded directions.
+  void add_particles(const std::vector<Vec3>& x_D, const std::vector<Vec3>& alpha,
+                     double smoothing = 0.0);
+  /// Adds a nodal vorticity field omega (1/s) as one particle per node (alpha = omega h^3),
+  /// skipping nodes below drop_threshold * max|alpha|. For initial conditions.
+  void add_vorticity_field(const VectorField& omega);
+  /// Bound vorticity for the next step (replaces the previous one): points x_D (m), strengths
+  /// alpha (m^3/s), spread like add_particles.
+  void set_bound_vorticity(const std::vector<Vec3>& x_D, const std::vector<Vec3>& alpha,
+                           double smoothing = 0.0);
+  void clear_bound_vorticity();
+
+  // ---- sampling ------------------------------------------------------------------------
+  /// u_D (m/s, frame D, free stream included) at points x_D (m). Points must lie inside.
+  void sample_velocity(const std::vector<Vec3>& x_D, std::vector<Vec3>& u_D,
+                       Include include = Include::All);
+  /// grad u (1/s), G(r, c) = du_r/dx_c, at points x_D: M2P of the nodal 4th-order gradients.
+  void sample_velocity_gradient(const std::vector<Vec3>& x_D, std::vector<Mat3>& grad_D,
+                                Include include = Include::All);
+
+  // ---- time stepping -------------------------------------------------------------------
+  /// Advances by dt (s) and returns the diagnostics of the new state. Throws RunError.
+  const Diagnostics& step(double dt);
+  /// Diagnostics of the current state (after the last step or source change).
+  const Diagnostics& diagnostics();
+
+  // ---- state and fields for output -----------------------------------------------------
+  const VpmOptions& options() const;
+  const Grid& grid() const;
+  double time() const;
+  long step_count() const;
+  long cfl_violations() const;
+  const Particles& particles() const;
+  /// Replaces the particles (e.g. restoring a saved state); the caches are invalidated.
+  void set_particles(const Particles& p);
+  /// Nodal wake vorticity (1/s) of the current state.
+  const VectorField& vorticity();
+  /// Nodal velocity (m/s) of the wake vorticity, WITHOUT the free stream.
+  const VectorField& wake_velocity();
+  /// Q-criterion (1/s^2) of the wake velocity.
+  void q_criterion(ScalarField& q);
+  /// Applies the reprojection (reproject.hpp) to the current particles now (remeshes them).
+  void reproject_now();
+  /// Totals since construction: dropped by remeshing, removed by the outflow, lost at edges.
+  Vec3 total_dropped() const;
+  Vec3 total_outflow_removed() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flapsim::vpm

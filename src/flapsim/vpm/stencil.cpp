@@ -1,0 +1,230 @@
+#include "flapsim/vpm/stencil.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::vpm {
+
+Stencils::Stencils(const Grid& grid, std::array<bool, 3> periodic)
+    : grid_(grid), periodic_(periodic) {
+  const double h = grid_.h;
+  stride_ = {1, std::size_t(grid_.n[0]), std::size_t(grid_.n[0]) * std::size_t(grid_.n[1])};
+  const std::array<double, 5> c1{1.0 / (12 * h), -8.0 / (12 * h), 0.0, 8.0 / (12 * h),
+                                 -1.0 / (12 * h)};
+  const std::array<double, 5> c2{-1.0 / (12 * h * h), 16.0 / (12 * h * h), -30.0 / (12 * h * h),
+                                 16.0 / (12 * h * h), -1.0 / (12 * h * h)};
+  const std::array<double, 5> c4{1.0, -4.0, 6.0, -4.0, 1.0};
+  for (int a = 0; a < 3; ++a) {
+    const int n = grid_.n[a];
+    FLAPSIM_CHECK(n >= 1, "grid axis without nodes");
+    if (!periodic_[a]) FLAPSIM_CHECK(n >= 5, "an unbounded axis needs at least 5 nodes");
+    Axis& A = ax_[a];
+    A.off.resize(n);
+    A.d1.resize(n);
+    A.d2.resize(n);
+    A.f4.resize(n);
+    for (int i = 0; i < n; ++i) {
+      for (int t = 0; t < 5; ++t) {
+        int j = i + t - 2;
+        if (periodic_[a]) {
+          j %= n;
+          if (j < 0) j += n;
+          A.off[i][t] = j - i;
+          A.d1[i][t] = c1[t];
+          A.d2[i][t] = c2[t];
+          A.f4[i][t] = c4[t];
+        } else {
+          const bool in = (j >= 0 && j < n);
+          A.off[i][t] = in ? j - i : 0;
+          A.d1[i][t] = c1[t];
+          A.d2[i][t] = in ? c2[t] : 0.0;
+          A.f4[i][t] = in ? c4[t] : 0.0;
+        }
+      }
+      if (!periodic_[a]) {
+        // D1 closures: second order, one-sided at the end nodes.
+        const double r = 1.0 / (2 * h);
+        if (i == 0) A.d1[i] = {0, 0, -3 * r, 4 * r, -1 * r};
+        if (i == 1 || i == n - 2) A.d1[i] = {0, -r, 0, r, 0};
+        if (i == n - 1) A.d1[i] = {r, -4 * r, 3 * r, 0, 0};
+        if (i == 0) A.off[i] = {0, 0, 0, 1, 2};
+        if (i == 1) A.off[i] = {0, -1, 0, 1, 2};
+        if (i == n - 2) A.off[i] = {-2, -1, 0, 1, 0};
+        if (i == n - 1) A.off[i] = {-2, -1, 0, 0, 0};
+      }
+    }
+  }
+}
+
+namespace {
+
+inline double apply(const double* f, std::size_t id, std::size_t stride,
+                    const std::array<int, 5>& off, const std::array<double, 5>& w) {
+  double s = 0.0;
+  for (int t = 0; t < 5; ++t) {
+    s += w[t] * f[static_cast<std::ptrdiff_t>(id) +
+                  static_cast<std::ptrdiff_t>(off[t]) * static_cast<std::ptrdiff_t>(stride)];
+  }
+  return s;
+}
+
+}  // namespace
+
+Mat3 Stencils::gradient_at(const VectorField& u, int i, int j, int k) const {
+  const std::size_t id = grid_.index(i, j, k);
+  const int ii[3] = {i, j, k};
+  Mat3 G;
+  for (int c = 0; c < 3; ++c) {
+    const Axis& A = ax_[c];
+    for (int r = 0; r < 3; ++r)
+      G(r, c) = apply(u.c[r].data(), id, stride_[c], A.off[ii[c]], A.d1[ii[c]]);
+  }
+  return G;
+}
+
+double Stencils::stretching_diffusion(const VectorField& u, const VectorField& omega, double nu,
+                                      VectorField& rhs) const {
+  const std::size_t N = grid_.size();
+  for (auto& c : rhs.c) c.resize(N);
+  const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+  std::vector<double> slab_max(n2, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n2; ++k) {
+    double mx = 0.0;
+    for (int j = 0; j < n1; ++j) {
+      for (int i = 0; i < n0; ++i) {
+        const std::size_t id = grid_.index(i, j, k);
+        const int ii[3] = {i, j, k};
+        double G[3][3];
+        for (int c = 0; c < 3; ++c) {
+          const Axis& A = ax_[c];
+          for (int r = 0; r < 3; ++r)
+            G[r][c] = apply(u.c[r].data(), id, stride_[c], A.off[ii[c]], A.d1[ii[c]]);
+        }
+        double g2 = 0.0;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) g2 += G[r][c] * G[r][c];
+        mx = std::max(mx, g2);
+        const double w0 = omega.c[0][id], w1 = omega.c[1][id], w2 = omega.c[2][id];
+        for (int r = 0; r < 3; ++r) {
+          double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;  // (omega . grad) u_r
+          if (nu != 0.0) {
+            double lap = 0.0;
+            for (int c = 0; c < 3; ++c)
+              lap += apply(omega.c[r].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d2[ii[c]]);
+            s += nu * lap;
+          }
+          rhs.c[r][id] = s;
+        }
+      }
+    }
+    slab_max[k] = mx;
+  }
+  double mx = 0.0;
+  for (double v : slab_max) mx = std::max(mx, v);
+  return std::sqrt(mx);
+}
+
+void Stencils::curl(const VectorField& u, VectorField& w) const {
+  const std::size_t N = grid_.size();
+  for (auto& c : w.c) c.resize(N);
+  const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n2; ++k) {
+    for (int j = 0; j < n1; ++j) {
+      for (int i = 0; i < n0; ++i) {
+        const Mat3 G = gradient_at(u, i, j, k);
+        const std::size_t id = grid_.index(i, j, k);
+        w.c[0][id] = G(2, 1) - G(1, 2);
+        w.c[1][id] = G(0, 2) - G(2, 0);
+        w.c[2][id] = G(1, 0) - G(0, 1);
+      }
+    }
+  }
+}
+
+void Stencils::divergence(const VectorField& w, ScalarField& d) const {
+  d.v.resize(grid_.size());
+  const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n2; ++k) {
+    for (int j = 0; j < n1; ++j) {
+      for (int i = 0; i < n0; ++i) {
+        const std::size_t id = grid_.index(i, j, k);
+        const int ii[3] = {i, j, k};
+        double s = 0.0;
+        for (int c = 0; c < 3; ++c)
+          s += apply(w.c[c].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d1[ii[c]]);
+        d.v[id] = s;
+      }
+    }
+  }
+}
+
+double Stencils::max_divergence(const VectorField& w) const {
+  const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+  std::vector<double> slab_max(n2, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n2; ++k) {
+    double mx = 0.0;
+    for (int j = 0; j < n1; ++j) {
+      for (int i = 0; i < n0; ++i) {
+        const std::size_t id = grid_.index(i, j, k);
+        const int ii[3] = {i, j, k};
+        double s = 0.0;
+        for (int c = 0; c < 3; ++c)
+          s += apply(w.c[c].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d1[ii[c]]);
+        mx = std::max(mx, std::fabs(s));
+      }
+    }
+    slab_max[k] = mx;
+  }
+  double mx = 0.0;
+  for (double v : slab_max) mx = std::max(mx, v);
+  return mx;
+}
+
+void Stencils::q_criterion(const VectorField& u, ScalarField& q) const {
+  q.v.resize(grid_.size());
+  const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n2; ++k) {
+    for (int j = 0; j < n1; ++j) {
+      for (int i = 0; i < n0; ++i) {
+        const Mat3 G = gradient_at(u, i, j, k);
+        const Mat3 S = 0.5 * (G + G.transpose());
+        const Mat3 W = 0.5 * (G - G.transpose());
+        q.v[grid_.index(i, j, k)] = 0.5 * (W.squaredNorm() - S.squaredNorm());
+      }
+    }
+  }
+}
+
+void Stencils::filter4(VectorField& f, double sigma, std::vector<double>& scratch) const {
+  FLAPSIM_CHECK(sigma >= 0.0 && sigma <= 1.0, "filter strength sigma must lie in [0, 1]");
+  const std::size_t N = grid_.size();
+  scratch.resize(N);
+  const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+  const double s16 = sigma / 16.0;
+  for (int comp = 0; comp < 3; ++comp) {
+    std::vector<double>& v = f.c[comp];
+    for (int a = 0; a < 3; ++a) {
+      const Axis& A = ax_[a];
+#pragma omp parallel for schedule(static)
+      for (int k = 0; k < n2; ++k) {
+        for (int j = 0; j < n1; ++j) {
+          for (int i = 0; i < n0; ++i) {
+            const std::size_t id = grid_.index(i, j, k);
+            const int ii[3] = {i, j, k};
+            scratch[id] = v[id] - s16 * apply(v.data(), id, stride_[a], A.off[ii[a]], A.f4[ii[a]]);
+          }
+        }
+      }
+      v.swap(scratch);
+    }
+  }
+}
+
+}  // namespace flapsim::vpm
