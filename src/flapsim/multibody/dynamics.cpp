@@ -341,15 +341,29 @@ void hybrid_dynamics(const Model& m, const State& s, const VecX& qdd_driven, con
   crba_after_kinematics(m, d);
   const int nf = static_cast<int>(m.free.size());
   if (nf > 0) {
+    // Symmetric diagonal scaling S M_ff S, S = diag(M_ii^-1/2): removes the spread of scales
+    // between base translations (kg) and small limb rotations (kg·m² ~ 1e-7) from the pivots.
     for (int a = 0; a < nf; ++a) {
-      d.rhs_f[a] = -d.tau[m.free[a]];
-      for (int b = 0; b < nf; ++b) d.Mff(a, b) = d.M(m.free[a], m.free[b]);
+      const double Mii = d.M(m.free[a], m.free[a]);
+      if (!(Mii > 0.0))
+        throw RunError(-1, "multibody.hybrid_dynamics",
+                       "free coordinate '" + m.coords[m.free[a]].name + "' has no inertia");
+      d.scale_f[a] = 1.0 / std::sqrt(Mii);
+    }
+    for (int a = 0; a < nf; ++a) {
+      d.rhs_f[a] = -d.tau[m.free[a]] * d.scale_f[a];
+      for (int b = 0; b < nf; ++b)
+        d.Mff(a, b) = d.M(m.free[a], m.free[b]) * d.scale_f[a] * d.scale_f[b];
     }
     d.ldlt.compute(d.Mff);
-    if (d.ldlt.info() != Eigen::Success || !(d.ldlt.vectorD().minCoeff() > 0.0))
+    // A pivot below 1e-12 of the largest means M_ff is singular to working precision (a
+    // free coordinate without inertia, or free joints in a singular configuration).
+    const double dmax = d.ldlt.vectorD().cwiseAbs().maxCoeff();
+    if (d.ldlt.info() != Eigen::Success || !(d.ldlt.vectorD().minCoeff() > 1e-12 * dmax))
       throw RunError(-1, "multibody.hybrid_dynamics",
-                     "the free coordinates' mass matrix is not positive definite");
+                     "the free coordinates' mass matrix is singular or not positive definite");
     d.ldlt.solveInPlace(d.rhs_f);
+    for (int a = 0; a < nf; ++a) d.rhs_f[a] *= d.scale_f[a];
     for (int a = 0; a < nf; ++a) {
       d.qdd[m.free[a]] = d.rhs_f[a];
       d.tau[m.free[a]] = 0.0;

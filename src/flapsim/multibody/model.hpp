@@ -25,6 +25,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flapsim/core/types.hpp"
@@ -106,6 +107,9 @@ struct Model {
 /// Builds a Model step by step; build() checks it and returns the constant Model.
 class ModelBuilder {
  public:
+  ModelBuilder() = default;
+  /// Starts from an existing model, e.g. to change coordinate roles for a scenario.
+  explicit ModelBuilder(Model m) : m_(std::move(m)) {}
   /// Adds a frame on `parent` (-1 = inertial frame) through an elementary joint whose joint
   /// frame sits at p_parent (m, parent axes) with axes R_parent (parent axes). Returns the
   /// frame index; its coordinate (if not Fixed) is Model::frames[i].coord, role Free.

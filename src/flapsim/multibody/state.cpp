@@ -20,6 +20,7 @@ Data::Data(const Model& m) {
   const int nf = static_cast<int>(m.free.size());
   Mff = MatX::Zero(nf, nf);
   rhs_f = VecX::Zero(nf);
+  scale_f = VecX::Ones(nf);
   ldlt = Eigen::LDLT<MatX>(nf);
   aba_IA.assign(n, Mat6::Zero());
   for (auto* v : {&aba_pA, &aba_U, &aba_c, &aba_V, &aba_a, &aba_S}) v->assign(n, Vec6::Zero());

@@ -88,6 +88,7 @@ struct Data {
   VecX qdd_tmp;
   MatX Mff;
   VecX rhs_f;
+  VecX scale_f;  ///< diagonal scaling of M_ff
   Eigen::LDLT<MatX> ldlt;
 
   // forward_dynamics_aba scratch: spatial quantities (angular; linear) about p_ref, I axes

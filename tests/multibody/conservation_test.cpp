@@ -1,0 +1,136 @@
+// Conservation: energy of a passive spring tree (and the RK4 convergence order of its error),
+// momentum of a free-floating tree whose internal joints are prescribed.
+#include <gtest/gtest.h>
+
+#include "sample_models.hpp"
+
+using namespace flapsim;
+using namespace flapsim::multibody;
+
+namespace {
+
+// A passive 3D tree: a rod on Ry, a second rod on Rx at its tip, a slider (Tz) on the first rod,
+// joint springs, gravity, a point spring from the second rod to a fixed anchor. No damping.
+Model passive_tree() {
+  ModelBuilder b;
+  const int l1 = b.add_frame("rod1", -1, JointType::Ry);
+  b.set_body(l1, 1.0, Vec3(0, 0, 0.5), samples::cylinder_inertia(1.0, 0.05, 1.0, 2));
+  b.set_joint_spring(0, 3.0, 0.0, 0.2);
+  const int l2 = b.add_frame("rod2", l1, JointType::Rx, Vec3(0, 0, 1.0));
+  b.set_body(l2, 0.7, Vec3(0, 0, 0.4), samples::cylinder_inertia(0.7, 0.04, 0.8, 2));
+  b.set_joint_spring(1, 2.0, 0.0, 0.0);
+  const int sl = b.add_frame("slider", l1, JointType::Tz, Vec3(0.1, 0, 0.5));
+  b.set_body(sl, 0.3, Vec3(0.05, 0, 0), Mat3::Identity() * 1e-3);
+  b.set_joint_spring(2, 50.0, 0.0, 0.0);
+  const int anchor = b.add_frame("anchor", -1, JointType::Fixed, Vec3(0.5, 0.3, 0.2));
+  b.add_point_spring("tendon", l2, Vec3(0, 0, 0.8), anchor, Vec3::Zero(), 5.0, 0.3);
+  return b.build();
+}
+
+// Max |E(t) − E(0)| over [0, T] with RK4 step dt.
+double energy_error(const Model& m, double dt, double T) {
+  Data d(m);
+  Loads L(m);
+  State s(m);
+  s.q << 0.8, -0.5, 0.1;
+  s.qd << 0.0, 1.0, -0.5;
+  Integrator integ(m);
+  auto energy = [&] {
+    forward_kinematics(m, s.q, s.qd, d);
+    return kinetic_energy(m, d) + potential_energy(m, s.q, d);
+  };
+  const double E0 = energy();
+  double worst = 0.0;
+  const int n = static_cast<int>(std::lround(T / dt));
+  for (int k = 0; k < n; ++k) {
+    integ.step_rk4(m, {}, L, dt, s, d);
+    worst = std::max(worst, std::abs(energy() - E0));
+  }
+  return worst;
+}
+
+}  // namespace
+
+// Energy is conserved by the equations of motion; RK4's global error is O(dt⁴), so halving dt
+// divides it by ~16 (or more while higher-order terms still weigh). Measured order over
+// dt = 0.01 → 0.005 → 0.0025 s must be >= 4 − 0.3 on both halvings (the errors are far above
+// round-off: the energy is ~10 J).
+TEST(Energy, PassiveTreeConservesEnergyAtRk4Order) {
+  const Model m = passive_tree();
+  const double e1 = energy_error(m, 0.01, 2.0), e2 = energy_error(m, 0.005, 2.0),
+               e3 = energy_error(m, 0.0025, 2.0);
+  const double order = std::log2(e1 / e2), order2 = std::log2(e2 / e3);
+  RecordProperty("energy_err_dt0.01", samples::sci(e1));
+  RecordProperty("energy_err_dt0.005", samples::sci(e2));
+  RecordProperty("energy_err_dt0.0025", samples::sci(e3));
+  RecordProperty("order", samples::sci(order));
+  RecordProperty("order2", samples::sci(order2));
+  EXPECT_GE(order, 4.0 - 0.3) << "e1 " << e1 << " e2 " << e2;
+  EXPECT_GE(order2, 4.0 - 0.3) << "e2 " << e2 << " e3 " << e3;
+  EXPECT_LT(e2, 1e-6);  // J
+}
+
+// Free-floating two-arm tree (no gravity, no damping), arms prescribed (4 Hz flapping): linear
+// and angular momentum about the origin are conserved. The scale for "relative" is the sum of
+// the bodies' momentum magnitudes at t = 0. RK4 at dt = 1e-4 s (ω dt = 2.5e-3) keeps the
+// truncation error of these invariants near 1e-12; 1e-9 relative is the requirement.
+TEST(Momentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
+  const auto t = samples::two_arm_tree(false, 0, false);
+  const Model& m = t.model;
+  Data d(m);
+  Loads L(m);
+  State s(m);
+  const PrescribedMotion motion = samples::arm_motion(t, 0.2, 0.6, 4.0);
+  Integrator integ(m);
+  integ.evaluate(m, motion, L, s, d);
+  forward_kinematics(m, s.q, s.qd, d);
+  const Vec3 P0 = linear_momentum(m, d), H0 = angular_momentum(m, d, Vec3::Zero());
+  double p_scale = 0.0, h_scale = 0.0;
+  for (std::size_t i = 0; i < m.frames.size(); ++i) {
+    const double mass = m.frames[i].mass;
+    if (mass == 0.0) continue;
+    const Vec3 vc = point_velocity(d, static_cast<int>(i), m.frames[i].com);
+    p_scale += mass * vc.norm();
+    h_scale += (d.c_I[i].cross(mass * vc)).norm() + (d.Ic_I[i] * d.w_I[i]).norm();
+  }
+  ASSERT_GT(p_scale, 1e-3);
+  double dp = 0.0, dh = 0.0;
+  for (int k = 0; k < 5000; ++k) {  // 0.5 s = 2 periods
+    integ.step_rk4(m, motion, L, 1e-4, s, d);
+    forward_kinematics(m, s.q, s.qd, d);
+    dp = std::max(dp, (linear_momentum(m, d) - P0).norm() / p_scale);
+    dh = std::max(dh, (angular_momentum(m, d, Vec3::Zero()) - H0).norm() / h_scale);
+  }
+  EXPECT_LT(dp, 1e-9);
+  RecordProperty("dP_rel", samples::sci(dp));
+  RecordProperty("dH_rel", samples::sci(dh));
+  EXPECT_LT(dh, 1e-9);
+  EXPECT_GT((s.q.head<6>()).norm(), 1e-3);  // the base did move
+}
+
+// The integrator's own order: the state error at T = 1 s against a reference run at dt/16
+// (whose error is 16⁴ ≈ 6.5e4 times smaller) halves by 2⁴ with dt. Order >= 4 − 0.3.
+TEST(Rk4, StateErrorConvergesAtFourthOrder) {
+  const Model m = passive_tree();
+  auto run = [&](double dt) {
+    Data d(m);
+    Loads L(m);
+    State s(m);
+    s.q << 0.8, -0.5, 0.1;
+    s.qd << 0.0, 1.0, -0.5;
+    Integrator integ(m);
+    const int n = static_cast<int>(std::lround(1.0 / dt));
+    for (int k = 0; k < n; ++k) integ.step_rk4(m, {}, L, dt, s, d);
+    VecX y(2 * m.nq);
+    y << s.q, s.qd;
+    return y;
+  };
+  const VecX ref = run(0.01 / 16), y1 = run(0.01), y2 = run(0.005);
+  const double e1 = (y1 - ref).norm(), e2 = (y2 - ref).norm();
+  const double order = std::log2(e1 / e2);
+  RecordProperty("state_err_dt0.01", samples::sci(e1));
+  RecordProperty("state_err_dt0.005", samples::sci(e2));
+  RecordProperty("order", samples::sci(order));
+  EXPECT_GE(order, 4.0 - 0.3);
+  EXPECT_LT(order, 4.0 + 0.5);  // not a higher-order scheme by accident
+}
