@@ -16,6 +16,8 @@ packages=(
   libeigen3-dev libfftw3-dev libfftw3-mpi-dev libopenmpi-dev openmpi-bin
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # MuJoCo 2.2.2: cross-check of the exported MJCF skeleton (tests/bird/mujoco_test.cpp)
+  libmujoco-dev
   # plots (tools/plot.py runs on /usr/bin/python3)
   python3-matplotlib python3-numpy
   # airfoil polars (tools/make_polar.sh): xfoil on a private X display
