@@ -8,7 +8,9 @@
 // Targets: Skeleton18 <= 5 µs, WithFlaps <= 10 µs.
 #include <benchmark/benchmark.h>
 
-#include "sample_models.hpp"
+#include <random>
+
+#include "flapsim/multibody/samples.hpp"
 
 using namespace flapsim;
 using namespace flapsim::multibody;

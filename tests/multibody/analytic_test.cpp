@@ -1,7 +1,7 @@
 // Closed-form cases: physical pendulum period, torque-free axisymmetric body precession.
 #include <gtest/gtest.h>
 
-#include "sample_models.hpp"
+#include "test_util.hpp"
 
 using namespace flapsim;
 using namespace flapsim::multibody;

@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "flapsim/core/error.hpp"
-#include "sample_models.hpp"
+#include "test_util.hpp"
 
 using namespace flapsim;
 using namespace flapsim::multibody;

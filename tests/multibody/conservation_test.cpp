@@ -2,30 +2,12 @@
 // momentum of a free-floating tree whose internal joints are prescribed.
 #include <gtest/gtest.h>
 
-#include "sample_models.hpp"
+#include "test_util.hpp"
 
 using namespace flapsim;
 using namespace flapsim::multibody;
 
 namespace {
-
-// A passive 3D tree: a rod on Ry, a second rod on Rx at its tip, a slider (Tz) on the first rod,
-// joint springs, gravity, a point spring from the second rod to a fixed anchor. No damping.
-Model passive_tree() {
-  ModelBuilder b;
-  const int l1 = b.add_frame("rod1", -1, JointType::Ry);
-  b.set_body(l1, 1.0, Vec3(0, 0, 0.5), samples::cylinder_inertia(1.0, 0.05, 1.0, 2));
-  b.set_joint_spring(0, 3.0, 0.0, 0.2);
-  const int l2 = b.add_frame("rod2", l1, JointType::Rx, Vec3(0, 0, 1.0));
-  b.set_body(l2, 0.7, Vec3(0, 0, 0.4), samples::cylinder_inertia(0.7, 0.04, 0.8, 2));
-  b.set_joint_spring(1, 2.0, 0.0, 0.0);
-  const int sl = b.add_frame("slider", l1, JointType::Tz, Vec3(0.1, 0, 0.5));
-  b.set_body(sl, 0.3, Vec3(0.05, 0, 0), Mat3::Identity() * 1e-3);
-  b.set_joint_spring(2, 50.0, 0.0, 0.0);
-  const int anchor = b.add_frame("anchor", -1, JointType::Fixed, Vec3(0.5, 0.3, 0.2));
-  b.add_point_spring("tendon", l2, Vec3(0, 0, 0.8), anchor, Vec3::Zero(), 5.0, 0.3);
-  return b.build();
-}
 
 // Max |E(t) − E(0)| over [0, T] with RK4 step dt.
 double energy_error(const Model& m, double dt, double T) {
@@ -56,7 +38,7 @@ double energy_error(const Model& m, double dt, double T) {
 // dt = 0.01 → 0.005 → 0.0025 s must be >= 4 − 0.3 on both halvings (the errors are far above
 // round-off: the energy is ~10 J).
 TEST(Energy, PassiveTreeConservesEnergyAtRk4Order) {
-  const Model m = passive_tree();
+  const Model m = samples::passive_tree();
   const double e1 = energy_error(m, 0.01, 2.0), e2 = energy_error(m, 0.005, 2.0),
                e3 = energy_error(m, 0.0025, 2.0);
   const double order = std::log2(e1 / e2), order2 = std::log2(e2 / e3);
@@ -111,7 +93,7 @@ TEST(Momentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
 // The integrator's own order: the state error at T = 1 s against a reference run at dt/16
 // (whose error is 16⁴ ≈ 6.5e4 times smaller) halves by 2⁴ with dt. Order >= 4 − 0.3.
 TEST(Rk4, StateErrorConvergesAtFourthOrder) {
-  const Model m = passive_tree();
+  const Model m = samples::passive_tree();
   auto run = [&](double dt) {
     Data d(m);
     Loads L(m);

@@ -4,19 +4,12 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "sample_models.hpp"
+#include "test_util.hpp"
 
 using namespace flapsim;
 using namespace flapsim::multibody;
 
 namespace {
-VecX random_vec(int n, unsigned seed, double scale) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<double> U(-scale, scale);
-  VecX v(n);
-  for (int i = 0; i < n; ++i) v[i] = U(g);
-  return v;
-}
 // Random point loads on random frames.
 void random_loads(const Model& m, unsigned seed, Loads& L) {
   std::mt19937 g(seed);
@@ -36,8 +29,8 @@ TEST(Crba, SymmetricPositiveDefiniteAndMatchesKineticEnergy) {
     const Model m = samples::random_tree(seed, 14);
     Data d(m);
     for (unsigned k = 0; k < 3; ++k) {
-      const VecX q = random_vec(m.nq, 100 * seed + k, 2.0),
-                 qd = random_vec(m.nq, 7 * seed + k, 2.0);
+      const VecX q = samples::random_vec(m.nq, 100 * seed + k, 2.0),
+                 qd = samples::random_vec(m.nq, 7 * seed + k, 2.0);
       crba(m, q, d);
       EXPECT_LT((d.M - d.M.transpose()).norm(), 1e-14 * d.M.norm());
       Eigen::SelfAdjointEigenSolver<MatX> es(d.M);
@@ -54,7 +47,7 @@ TEST(Crba, MatchesRneaColumns) {
   const Model m = samples::random_tree(21, 14);
   Data d(m);
   Loads L(m);
-  const VecX q = random_vec(m.nq, 3, 2.0), zero = VecX::Zero(m.nq);
+  const VecX q = samples::random_vec(m.nq, 3, 2.0), zero = VecX::Zero(m.nq);
   crba(m, q, d);
   const MatX M = d.M;
   rnea(m, q, zero, zero, L, d);
@@ -75,7 +68,8 @@ TEST(ForwardDynamics, AbaMatchesCrbaSolve) {
     Data d(m);
     Loads L(m);
     random_loads(m, seed, L);
-    const VecX q = random_vec(m.nq, seed + 40, 2.0), qd = random_vec(m.nq, seed + 50, 2.0);
+    const VecX q = samples::random_vec(m.nq, seed + 40, 2.0),
+               qd = samples::random_vec(m.nq, seed + 50, 2.0);
     rnea(m, q, qd, VecX::Zero(m.nq), L, d);
     const VecX b = d.tau;
     crba(m, q, d);
@@ -92,8 +86,8 @@ TEST(HybridDynamics, AllFreeEqualsForwardDynamics) {
     Loads L(m);
     random_loads(m, seed + 3, L);
     State s(m);
-    s.q = random_vec(m.nq, seed + 60, 2.0);
-    s.qd = random_vec(m.nq, seed + 70, 2.0);
+    s.q = samples::random_vec(m.nq, seed + 60, 2.0);
+    s.qd = samples::random_vec(m.nq, seed + 70, 2.0);
     forward_dynamics_aba(m, s.q, s.qd, L, d);
     const VecX ref = d.qdd;
     hybrid_dynamics(m, s, VecX::Zero(m.nq), L, d);
@@ -120,9 +114,9 @@ TEST(HybridDynamics, DrivenForcesEqualInverseDynamics) {
     Loads L(m);
     random_loads(m, seed + 5, L);
     State s(m);
-    s.q = random_vec(m.nq, seed + 80, 2.0);
-    s.qd = random_vec(m.nq, seed + 90, 2.0);
-    VecX qdd_in = random_vec(m.nq, seed + 95, 3.0);
+    s.q = samples::random_vec(m.nq, seed + 80, 2.0);
+    s.qd = samples::random_vec(m.nq, seed + 90, 2.0);
+    VecX qdd_in = samples::random_vec(m.nq, seed + 95, 3.0);
     for (int c : m.driven)
       if (m.coords[c].role == Role::Locked) s.q[c] = 0.3, s.qd[c] = 0.0;
     hybrid_dynamics(m, s, qdd_in, L, d);
@@ -142,7 +136,7 @@ TEST(InverseDynamics, OfForwardTrajectoryReturnsAppliedTorques) {
   Data d(m), d2(m);
   Loads L(m), zero_loads(m);
   State s(m);
-  s.q = random_vec(m.nq, 1, 0.5);
+  s.q = samples::random_vec(m.nq, 1, 0.5);
   Integrator integ(m);
   const double dt = 1e-3;
   double worst = 0.0;

@@ -1,20 +1,10 @@
 // Forward kinematics and Jacobians against finite differences on random trees.
 #include <gtest/gtest.h>
 
-#include "sample_models.hpp"
+#include "test_util.hpp"
 
 using namespace flapsim;
 using namespace flapsim::multibody;
-
-namespace {
-VecX random_vec(int n, unsigned seed, double scale) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<double> U(-scale, scale);
-  VecX v(n);
-  for (int i = 0; i < n; ++i) v[i] = U(g);
-  return v;
-}
-}  // namespace
 
 // Central differences with h = 1e-6 have truncation error ~h²·|x'''| ~ 1e-12 and round-off
 // ~eps·|x|/h ~ 1e-10 for positions of order 1 m: tolerance 1e-8.
@@ -22,7 +12,7 @@ TEST(Jacobian, PointJacobianMatchesFiniteDifferences) {
   for (unsigned seed : {1u, 2u, 3u}) {
     const Model m = samples::random_tree(seed, 12);
     Data d(m);
-    const VecX q = random_vec(m.nq, seed + 10, 1.0);
+    const VecX q = samples::random_vec(m.nq, seed + 10, 1.0);
     const int frame = static_cast<int>(m.frames.size()) - 1;
     const Vec3 p(0.1, -0.2, 0.05);
     forward_kinematics(m, q, d);
@@ -57,8 +47,8 @@ TEST(Jacobian, PointJacobianMatchesFiniteDifferences) {
 TEST(Kinematics, PointVelocityAndAccelerationMatchDerivatives) {
   const Model m = samples::random_tree(7, 12);
   Data d(m);
-  const VecX q = random_vec(m.nq, 11, 1.0), qd = random_vec(m.nq, 12, 1.0),
-             qdd = random_vec(m.nq, 13, 1.0);
+  const VecX q = samples::random_vec(m.nq, 11, 1.0), qd = samples::random_vec(m.nq, 12, 1.0),
+             qdd = samples::random_vec(m.nq, 13, 1.0);
   const int frame = static_cast<int>(m.frames.size()) - 2;
   const Vec3 p(-0.1, 0.3, 0.2);
   forward_kinematics(m, q, qd, qdd, d);

@@ -3,7 +3,7 @@
 // feels.
 #include <gtest/gtest.h>
 
-#include "sample_models.hpp"
+#include "test_util.hpp"
 
 using namespace flapsim;
 using namespace flapsim::multibody;

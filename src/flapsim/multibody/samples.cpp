@@ -1,46 +1,34 @@
-// Sample multibody models built in code, shared by the multibody tests and benchmark:
-// pendulums, a passive spring tree, random trees, and an 18-coordinate two-arm tree (a 6-DoF
-// base with two 6-joint arms of cylinders, arranged like a flier's skeleton) optionally carrying
-// massless spring/damper "flaps" linked by point springs.
-#pragma once
+// multibody: sample models built in code (see samples.hpp).
+#include "flapsim/multibody/samples.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <string>
-
-#include "flapsim/multibody/multibody.hpp"
+#include <vector>
 
 namespace flapsim::multibody::samples {
 
-/// A number in scientific notation with 4 significant digits (for RecordProperty).
-inline std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
-
 /// Inertia about the CoM of a solid cylinder of mass m, radius r, length l along local axis k.
-inline Mat3 cylinder_inertia(double m, double r, double l, int k) {
+Mat3 cylinder_inertia(double m, double r, double l, int k) {
   Mat3 I = Mat3::Identity() * (m * (3 * r * r + l * l) / 12.0);
   I(k, k) = 0.5 * m * r * r;
   return I;
 }
 
 /// Inertia about the centre of a solid ellipsoid of mass m and semi-axes a, b, c (X, Y, Z).
-inline Mat3 ellipsoid_inertia(double m, double a, double b, double c) {
+Mat3 ellipsoid_inertia(double m, double a, double b, double c) {
   return Vec3(m * (b * b + c * c) / 5, m * (a * a + c * c) / 5, m * (a * a + b * b) / 5)
       .asDiagonal();
 }
 
 /// Rotation of angle a (rad) about unit axis u.
-inline Mat3 rot(const Vec3& u, double a) { return Eigen::AngleAxisd(a, u.normalized()).matrix(); }
+Mat3 rot(const Vec3& u, double a) { return Eigen::AngleAxisd(a, u.normalized()).matrix(); }
 
 /// A random tree of `n` frames: random joint types (two thirds rotations), random placements,
 /// massless intermediate frames (every third frame that has children), random positive
 /// inertias on the others (so every subtree carries inertia). All coordinates Free; gravity on;
 /// random joint springs and dampers when with_springs.
-inline Model random_tree(unsigned seed, int n = 12, bool with_springs = true) {
+Model random_tree(unsigned seed, int n, bool with_springs) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::uniform_int_distribution<int> type(0, 8);
@@ -56,7 +44,7 @@ inline Model random_tree(unsigned seed, int n = 12, bool with_springs = true) {
     const JointType jt = t < 6 ? JointType(t % 3) : JointType(t - 3);
     const Vec3 p(0.3 * U(gen), 0.3 * U(gen), 0.3 * U(gen));
     const Mat3 R = rot(Vec3(U(gen), U(gen), U(gen)), 2.0 * U(gen));
-    const int f = b.add_frame("f" + std::to_string(i), parent[i], jt, p, R);
+    const int f = b.add_frame(std::string("f").append(std::to_string(i)), parent[i], jt, p, R);
     if (!(has_child[i] && i % 3 == 1)) {
       const double m = 0.5 + 0.5 * (U(gen) + 1.0);
       const Mat3 A = rot(Vec3(U(gen), U(gen), U(gen)), 3.0 * U(gen));
@@ -71,16 +59,6 @@ inline Model random_tree(unsigned seed, int n = 12, bool with_springs = true) {
   return b.build();
 }
 
-/// Frames and coordinates of the two-arm tree (indices into Model::frames / coords).
-struct TwoArmTree {
-  Model model;
-  int base = -1;  ///< frame of the base body (after Tx Ty Tz Rz Ry Rx)
-  int arm[2] = {-1, -1}, forearm[2] = {-1, -1}, hand[2] = {-1, -1};  ///< [0] right, [1] left
-  int sY[2], sX[2], sZ[2], eZ[2], wY[2], wZ[2];  ///< coordinates of the arm joints
-  std::vector<int> flap_frames;  ///< massless flap frames (tips at flap_tip in them)
-  Vec3 flap_tip = Vec3(-0.2, 0.0, 0.0);
-};
-
 /// The 18-coordinate two-arm tree: base 1.1 kg ellipsoid (semi-axes 0.15, 0.06, 0.06 m) on
 /// Tx Ty Tz Rz Ry Rx; each arm: shoulder Ry Rx Rz, elbow Rz, wrist Ry Rz, segments as cylinders
 /// along the local span axis (lengths 0.134, 0.162, 0.084 m, masses 0.02, 0.02, 0.01 kg, radius
@@ -88,7 +66,7 @@ struct TwoArmTree {
 /// arms_free, else Prescribed. With flaps_per_arm > 0, massless flaps (two first-order
 /// rotations each, Rx with K = 8, C = 0.04 and Rz with C = 0.04) hang along the arm, their tips
 /// linked by point springs (100 N/m) and the two innermost across (500 N/m, L0 = 0.05 m).
-inline TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm = 0, bool gravity = true) {
+TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm, bool gravity) {
   TwoArmTree t;
   ModelBuilder b;
   int f = b.add_frame("tx", -1, JointType::Tx);
@@ -164,7 +142,7 @@ inline TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm = 0, bool gravi
 /// A smooth periodic motion of the arm coordinates of a two-arm tree: q = q0 + A sin(ω t + φ)
 /// per coordinate, the same on both arms (mirror-symmetric in Y when `mirror`); flap amplitude
 /// about sX with mean `flap0` (rad).
-inline PrescribedMotion arm_motion(const TwoArmTree& t, double flap0, double amp, double freq) {
+PrescribedMotion arm_motion(const TwoArmTree& t, double flap0, double amp, double freq) {
   const double w = 2.0 * kPi * freq;
   return [&t, flap0, amp, w](double time, VecX& q, VecX& qd, VecX& qdd) {
     const double q0[6] = {0.1, flap0, 0.2, -0.5, 0.05, 0.5};
@@ -182,6 +160,24 @@ inline PrescribedMotion arm_motion(const TwoArmTree& t, double flap0, double amp
       }
     }
   };
+}
+
+// A passive 3D tree: a rod on Ry, a second rod on Rx at its tip, a slider (Tz) on the first rod,
+// joint springs, gravity, a point spring from the second rod to a fixed anchor. No damping.
+Model passive_tree() {
+  ModelBuilder b;
+  const int l1 = b.add_frame("rod1", -1, JointType::Ry);
+  b.set_body(l1, 1.0, Vec3(0, 0, 0.5), cylinder_inertia(1.0, 0.05, 1.0, 2));
+  b.set_joint_spring(0, 3.0, 0.0, 0.2);
+  const int l2 = b.add_frame("rod2", l1, JointType::Rx, Vec3(0, 0, 1.0));
+  b.set_body(l2, 0.7, Vec3(0, 0, 0.4), cylinder_inertia(0.7, 0.04, 0.8, 2));
+  b.set_joint_spring(1, 2.0, 0.0, 0.0);
+  const int sl = b.add_frame("slider", l1, JointType::Tz, Vec3(0.1, 0, 0.5));
+  b.set_body(sl, 0.3, Vec3(0.05, 0, 0), Mat3::Identity() * 1e-3);
+  b.set_joint_spring(2, 50.0, 0.0, 0.0);
+  const int anchor = b.add_frame("anchor", -1, JointType::Fixed, Vec3(0.5, 0.3, 0.2));
+  b.add_point_spring("tendon", l2, Vec3(0, 0, 0.8), anchor, Vec3::Zero(), 5.0, 0.3);
+  return b.build();
 }
 
 }  // namespace flapsim::multibody::samples
