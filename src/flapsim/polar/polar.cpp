@@ -14,16 +14,28 @@ double wrap_angle(double a) {
   return w;
 }
 
-Coefficients Polar::at(double alpha, double re) const {
+Coefficients Polar::at(double alpha, double re, bool count) const {
   FLAPSIM_CHECK(std::isfinite(alpha), "polar lookup: alpha is not finite");
   FLAPSIM_CHECK(std::isfinite(re) && re > 0, "polar lookup: Reynolds number must be > 0");
   const Lookup l = lookup(wrap_angle(alpha), re);
+  if (!count) return l.c;
   lookups_.fetch_add(1, std::memory_order_relaxed);
   if (l.alpha_side < 0) alpha_below_.fetch_add(1, std::memory_order_relaxed);
   if (l.alpha_side > 0) alpha_above_.fetch_add(1, std::memory_order_relaxed);
   if (l.re_side < 0) re_below_.fetch_add(1, std::memory_order_relaxed);
   if (l.re_side > 0) re_above_.fetch_add(1, std::memory_order_relaxed);
   return l.c;
+}
+
+Polar::Polar(const Polar& o) { *this = o; }
+
+Polar& Polar::operator=(const Polar& o) {
+  lookups_ = o.lookups_.load();
+  alpha_below_ = o.alpha_below_.load();
+  alpha_above_ = o.alpha_above_.load();
+  re_below_ = o.re_below_.load();
+  re_above_ = o.re_above_.load();
+  return *this;
 }
 
 PolarUsage Polar::usage() const {

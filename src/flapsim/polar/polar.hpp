@@ -35,10 +35,15 @@ struct PolarUsage {
 /// ThinAirfoilPolar (analytic, for validation).
 class Polar {
  public:
+  Polar() = default;
+  /// Copies carry the usage counts over.
+  Polar(const Polar& o);
+  Polar& operator=(const Polar& o);
   virtual ~Polar() = default;
   /// alpha: angle of attack, rad (any value; wrapped to (-pi, pi]); re: chord Reynolds number
-  /// (> 0). Counts the use of extensions.
-  Coefficients at(double alpha, double re) const;
+  /// (> 0). Counts the use of extensions. count = false: not counted (for the inner iterations
+  /// of a solver whose final lookup is counted).
+  Coefficients at(double alpha, double re, bool count = true) const;
   /// One line saying what this polar is (files, Re range, extension), for summaries.
   virtual std::string describe() const = 0;
 

@@ -1,0 +1,113 @@
+// One step of the immersed lifting lines (paper section 2.2; DESIGN.md "The lifting line in
+// the particle flow"): circulation by Kutta-Joukowski with the polar, forces, and the bound and
+// shed vorticity handed to the flow solver as particles. Several lines share one flow.
+//
+// Per step (the caller owns the flow solver; see cases/liftingline_cases.cpp):
+//   1. set line.geometry of every line (points may differ from the last step in every way);
+//   2. sample the flow at every point: free stream + FREE (wake) vorticity only, not the
+//      bound vorticity of the lines (u_flow, m/s, frame D);
+//   3. solve_step(): builds each line's swept sheet (sheet.hpp), then iterates
+//        u_k = u_flow_k + u_self_k(Gamma)     (bound lines + this step's sheets, Biot-Savart,
+//                                              core delta; all lines on all points)
+//        V_k = u_k - v_k,  V_perp = V - (V.e_line) e_line,
+//        alpha_k = atan2(V_perp.e_up, V_perp.e_chord),  Re_k = |V_perp| c_k / nu,
+//        Gamma_KJ = 1/2 |V_perp| c C_L(alpha, Re),
+//      solved for Gamma = Gamma_KJ(Gamma) by Newton's method (the section slope dGamma_KJ/du by
+//      central differences; steps of `relaxation` times the Newton step, halved while the
+//      residual grows) until max|Gamma_KJ - Gamma| <= tolerance * max|Gamma_KJ|; plain
+//      under-relaxed fixed-point iteration diverges at fine point spacing (the saw-tooth mode of
+//      the trailing vortices has a gain ~ c / spacing). Then the forces per unit
+//      span  f = rho V x (Gamma e_line) + 1/2 rho |V_perp|^2 c C_D V_perp/|V_perp|  and moment
+//      m = 1/2 rho |V_perp|^2 c^2 C_M e_line, times the trapezoid weight of the point;
+//   4. shed_particles() (add them to the flow) and bound_particles() (the flow's bound
+//      vorticity, to be spread with smoothing ~ delta), then end_step().
+// Vorticity bookkeeping: bound(now) + shed(all steps) integrates to zero exactly when the fluid
+// velocity is uniform (sheet.hpp); in general it changes only by the stretching of the
+// released bound segments, as the vorticity equation says it must.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "flapsim/liftingline/line.hpp"
+#include "flapsim/liftingline/sheet.hpp"
+#include "flapsim/polar/polar.hpp"
+
+namespace flapsim::liftingline {
+
+struct LineParams {
+  double rho = 1.225;                  ///< air density, kg/m^3
+  double nu = 1.5e-5;                  ///< kinematic viscosity, m^2/s
+  double delta = 0.05;                 ///< m, core radius of the lines' own Biot-Savart; use ~2h
+  double spacing = 0.025;              ///< m, largest sheet element / particle spacing; use ~h
+  double particle_volume = 1.5625e-5;  ///< m^3 carried by each particle; use h^3
+  double relaxation = 1.0;             ///< fraction of the Newton step taken, (0, 1]
+  double tolerance = 1e-8;  ///< relative: max|Gamma_KJ - Gamma| <= tolerance max|Gamma_KJ|
+  int max_iterations = 500;
+  bool self_induction = true;  ///< include bound lines + this step's sheets in u_k
+};
+
+struct PointResult {
+  double gamma = 0;  ///< circulation, m^2/s (sense e_line)
+  double alpha = 0;  ///< angle of attack, rad
+  double re = 0;     ///< chord Reynolds number
+  double cl = 0, cd = 0, cm = 0;
+  bool extended = false;       ///< the polar was outside its table here
+  Vec3 u = Vec3::Zero();       ///< fluid velocity at the point, m/s (u_flow + self-induced)
+  Vec3 v_rel = Vec3::Zero();   ///< u - v, m/s
+  double weight = 0;           ///< trapezoid span weight, m
+  Vec3 force = Vec3::Zero();   ///< lift + profile drag of the point's share of the span, N
+  Vec3 moment = Vec3::Zero();  ///< section pitching moment of that share, N m
+};
+
+struct LineResult {
+  std::vector<PointResult> points;
+  Vec3 force = Vec3::Zero();   ///< total, N, frame D
+  Vec3 moment = Vec3::Zero();  ///< total about Line::moment_point, N m
+  double gamma_mean = 0;       ///< span-weighted mean circulation, m^2/s
+  double gamma_min = 0, gamma_max = 0;
+  long polar_extended = 0;  ///< points of this step where the polar was extended
+};
+
+/// What is kept from one step to the next.
+struct LineState {
+  bool started = false;
+  LineGeometry geometry;
+  std::vector<double> gamma;
+  std::vector<Vec3> u;              ///< fluid velocity at the points, m/s
+  std::vector<double> panel_eta;    ///< front panel nodes of that step (sheet.hpp)
+  std::vector<double> panel_gamma;  ///< their circulations, m^2/s
+};
+
+struct Line {
+  std::string name;
+  std::shared_ptr<const polar::Polar> polar;
+  LineGeometry geometry;             ///< set by the caller before every solve_step
+  Vec3 moment_point = Vec3::Zero();  ///< m, frame D, reference point of result.moment
+  LineState before;                  ///< previous step (end_step writes it)
+  Sheet sheet;                       ///< this step's sheet (solve_step writes it)
+  std::vector<double> gamma;         ///< this step's solved circulation at the points
+  LineResult result;                 ///< this step's results (solve_step writes it)
+};
+
+struct StepReport {
+  int iterations = 0;
+  double residual = 0;  ///< final max|Gamma_KJ - Gamma| / max|Gamma_KJ|
+  bool converged = false;
+};
+
+/// u_flow[l][k]: flow velocity (free stream + wake) at point k of line l, m/s; dt: step, s.
+/// Throws InputError for a bad geometry, RunError if the circulation becomes non-finite.
+StepReport solve_step(std::vector<Line>& lines, const std::vector<std::vector<Vec3>>& u_flow,
+                      const LineParams& p, double dt);
+/// Appends the particles shed this step by every line (after solve_step).
+void shed_particles(const std::vector<Line>& lines, const LineParams& p,
+                    std::vector<VortexParticle>& out);
+/// Appends the bound vorticity of every line as particles (spacing <= p.spacing).
+void bound_particles(const std::vector<Line>& lines, const LineParams& p,
+                     std::vector<VortexParticle>& out);
+/// The current geometry, circulation and velocities become the "before" of the next step.
+void end_step(std::vector<Line>& lines);
+
+}  // namespace flapsim::liftingline

@@ -1,0 +1,149 @@
+// Circulation, forces and bookkeeping of solve_step on configurations with exact answers.
+#include "flapsim/liftingline/solve.hpp"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/liftingline/planform.hpp"
+#include "flapsim/polar/tabulated.hpp"
+#include "flapsim/polar/thin_airfoil.hpp"
+
+namespace flapsim::liftingline {
+namespace {
+
+std::shared_ptr<const polar::Polar> thin(double cd0 = 0, double cm0 = 0) {
+  polar::ThinAirfoil t;
+  t.cd0 = cd0;
+  t.cm0 = cm0;
+  return std::make_shared<polar::ThinAirfoilPolar>(t);
+}
+
+Line rect_line(double incidence, int n, std::shared_ptr<const polar::Polar> p) {
+  Line L;
+  L.name = "test";
+  L.polar = std::move(p);
+  std::vector<double> y(n + 1);
+  for (int k = 0; k <= n; ++k) y[k] = -0.5 + double(k) / n;
+  L.geometry = straight_wing(
+      y, [](double) { return 0.2; }, incidence, Vec3::Zero(), Vec3::Zero());
+  return L;
+}
+
+TEST(SolveStep, KuttaJoukowskiInUniformFlow) {
+  const double U = 10, a = 4 * kDegToRad, rho = 1.2, cd0 = 0.01, cm0 = -0.05;
+  std::vector<Line> lines{rect_line(a, 10, thin(cd0, cm0))};
+  LineParams p;
+  p.rho = rho;
+  p.self_induction = false;
+  const std::vector<std::vector<Vec3>> u{std::vector<Vec3>(11, Vec3(-U, 0, 0))};
+  const StepReport r = solve_step(lines, u, p, 0.01);
+  EXPECT_TRUE(r.converged);
+  const double gamma = 0.5 * U * 0.2 * 2 * kPi * a;  // Gamma = 1/2 V c C_L, C_L = 2 pi alpha
+  for (const PointResult& q : lines[0].result.points) {
+    EXPECT_NEAR(q.gamma, gamma, 1e-12);
+    EXPECT_NEAR(q.alpha, a, 1e-14);
+  }
+  // Lift rho U Gamma b upward (-Z), profile drag 1/2 rho U^2 c cd0 b along the stream (-X),
+  // moment 1/2 rho U^2 c^2 cm0 b about +Y (nose up positive).
+  const LineResult& R = lines[0].result;
+  EXPECT_NEAR(R.force.z(), -rho * U * gamma * 1.0, 1e-10);
+  EXPECT_NEAR(R.force.x(), -0.5 * rho * U * U * 0.2 * cd0, 1e-12);
+  EXPECT_NEAR(R.force.y(), 0.0, 1e-12);
+  EXPECT_NEAR(R.moment.y(), 0.5 * rho * U * U * 0.04 * cm0, 1e-12);
+  EXPECT_NEAR(R.gamma_mean, gamma, 1e-12);
+}
+
+TEST(SolveStep, FrozenDownwashGivesAnalyticCirculation) {
+  // A prescribed downwash w (+Z) reduces the angle of attack by atan(w/U): with an elliptic
+  // chord, Gamma = pi c(y) |V| (alpha - atan(w/U)) at every point, exactly.
+  const double U = 12, w = 0.6, a = 6 * kDegToRad, b = 1.0, c0 = 0.15;
+  Line L;
+  L.polar = thin();
+  const std::vector<double> y = cosine_stations(b, 20);
+  L.geometry = straight_wing(
+      y, [&](double s) { return elliptic_chord(s, b, c0); }, a, Vec3::Zero(), Vec3::Zero());
+  std::vector<Line> lines{L};
+  LineParams p;
+  p.self_induction = false;
+  const std::vector<std::vector<Vec3>> u{std::vector<Vec3>(y.size(), Vec3(-U, 0, w))};
+  solve_step(lines, u, p, 0.01);
+  const double V = std::hypot(U, w), ae = a - std::atan(w / U);
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const double ref = kPi * elliptic_chord(y[k], b, c0) * V * ae;
+    EXPECT_NEAR(lines[0].result.points[k].gamma, ref, 1e-12);
+  }
+}
+
+TEST(SolveStep, IterationConvergesToKuttaJoukowski) {
+  // Self-induction on (bound lines + this step's sheet), two wings in tandem: the fixed point
+  // must satisfy Gamma = 1/2 |V_perp| c C_L at the final velocities to the tolerance.
+  std::vector<Line> lines{rect_line(5 * kDegToRad, 16, thin()),
+                          rect_line(3 * kDegToRad, 16, thin())};
+  for (auto& q : lines[1].geometry) q.x += Vec3(-0.6, 0.1, 0.05);
+  LineParams p;
+  p.delta = 0.04;
+  p.spacing = 0.02;
+  p.tolerance = 1e-10;
+  const std::vector<std::vector<Vec3>> u(2, std::vector<Vec3>(17, Vec3(-8, 0, 0)));
+  const StepReport r = solve_step(lines, u, p, 0.005);
+  ASSERT_TRUE(r.converged);
+  EXPECT_LE(r.residual, 1e-10);
+  EXPECT_GE(r.iterations, 2);
+  for (const Line& L : lines)
+    for (std::size_t k = 0; k < L.geometry.size(); ++k) {
+      const PointResult& q = L.result.points[k];
+      const double kj = 0.5 * q.v_rel.norm() * 0.2 * q.cl;  // V has no spanwise part here
+      EXPECT_NEAR(q.gamma, kj, 1e-8 * 0.6) << k;
+    }
+  // The impulsive start sheds a spanwise vortex just behind the line, whose downwash lowers
+  // Gamma below the quasi-steady value (Wagner effect).
+  EXPECT_LT(lines[0].result.points[8].gamma, 0.5 * 8 * 0.2 * 2 * kPi * 5 * kDegToRad);
+}
+
+TEST(SolveStep, TwoMirroredLinesAreSymmetric) {
+  std::vector<Line> lines{rect_line(5 * kDegToRad, 10, thin()),
+                          rect_line(5 * kDegToRad, 10, thin())};
+  for (auto& q : lines[0].geometry) q.x.y() -= 0.6;
+  for (auto& q : lines[1].geometry) q.x.y() += 0.6;
+  LineParams p;
+  const std::vector<std::vector<Vec3>> u(2, std::vector<Vec3>(11, Vec3(-8, 0, 0)));
+  solve_step(lines, u, p, 0.005);
+  for (int k = 0; k <= 10; ++k)
+    EXPECT_NEAR(lines[0].result.points[k].gamma, lines[1].result.points[10 - k].gamma, 1e-12);
+  // Each wing feels the other: the inner ends differ from the outer ends.
+  EXPECT_GT(std::abs(lines[0].result.points[10].gamma - lines[0].result.points[0].gamma), 1e-6);
+}
+
+TEST(SolveStep, PolarExtensionCountedOncePerPointAndStep) {
+  const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
+  auto pol = std::make_shared<polar::TabulatedPolar>(
+      polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",
+                                   d + "as6092_Re180k_N9.pol", d + "as6092_Re250k_N9.pol"}));
+  std::vector<Line> lines{rect_line(20 * kDegToRad, 8, pol)};  // beyond the table's 16 deg
+  LineParams p;
+  p.nu = 1.5e-5;
+  p.self_induction = false;  // keep alpha at the incidence
+  const std::vector<std::vector<Vec3>> u{std::vector<Vec3>(9, Vec3(-12, 0, 0))};
+  const StepReport r = solve_step(lines, u, p, 0.005);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.iterations, 1);
+  EXPECT_EQ(lines[0].result.polar_extended, 9);
+  EXPECT_EQ(pol->usage().lookups, 9);  // the iterations are not counted, the result is
+  EXPECT_EQ(pol->usage().alpha_above, 9);
+}
+
+TEST(SolveStep, BadGeometryIsInputError) {
+  std::vector<Line> lines{rect_line(0.1, 4, thin())};
+  lines[0].geometry[2].e_up = -lines[0].geometry[2].e_up;
+  const std::vector<std::vector<Vec3>> u{std::vector<Vec3>(5, Vec3(-8, 0, 0))};
+  EXPECT_THAT([&] { solve_step(lines, u, LineParams{}, 0.01); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("point 2: up direction")));
+  lines[0].geometry.resize(1);
+  EXPECT_THROW(solve_step(lines, {std::vector<Vec3>(1)}, LineParams{}, 0.01), InputError);
+}
+
+}  // namespace
+}  // namespace flapsim::liftingline
