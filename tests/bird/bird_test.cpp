@@ -162,7 +162,7 @@ TEST(BirdPower, JointPowerIsRateOfKineticEnergy) {
     mb::State s(b.model);
     s.t = t;
     integ.evaluate(b.model, motion, loads, s, d);
-    P = fb::mechanical_power(b, s.qd, d.tau);
+    P = fb::mechanical_power(b, s.q, s.qd, d.tau);
     mb::forward_kinematics(b.model, s.q, s.qd, d);
     T = mb::kinetic_energy(b.model, d);
   };
@@ -175,4 +175,14 @@ TEST(BirdPower, JointPowerIsRateOfKineticEnergy) {
     // Central difference error h²/6 |T'''| ~ 1e-12 · (ω³ T ~ 1e4) : 1e-8 W; scale |P| ~ 1 W.
     EXPECT_NEAR(P0, (Tp - Tm) / (2 * h), 1e-6) << t;
   }
+}
+
+// Energy balance over a period with the feathers (body fixed, no gravity): the mean joint power
+// (eq. 7) equals the mean power dissipated by the feather dampers. Measured relative error
+// 4e-7 at 400 steps per period, 2e-9 at 1600 (RK4 + trapezoidal averaging, O(dt⁴) here since
+// the integrand is periodic); 800 steps and 1e-6 relative leave a margin of ~40.
+TEST(BirdPower, MeanJointPowerEqualsFeatherDissipation) {
+  const fb::PowerBalanceReport r = fb::power_balance_check(fb::AnatomySpec::ibis(), fig6(), 2, 800);
+  EXPECT_GT(r.P_diss_mean, 1.0);  // the dampers do work: the check is not vacuous
+  EXPECT_LT(r.rel_error(), 1e-6) << r.P_mean << " vs " << r.P_diss_mean;
 }

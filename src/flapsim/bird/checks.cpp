@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 
+#include "flapsim/bird/power.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/multibody/energy.hpp"
 #include "flapsim/multibody/kinematics.hpp"
@@ -177,6 +178,42 @@ SpreadReport feather_spread_check(const AnatomySpec& a, const GaitParams& gp, in
       }
     }
   }
+  r.steps = n;
+  return r;
+}
+
+PowerBalanceReport power_balance_check(const AnatomySpec& a, const GaitParams& gp, int periods,
+                                       int steps_per_period) {
+  FLAPSIM_CHECK(periods > 0 && steps_per_period > 0, "power_balance_check: bad step counts");
+  BirdSpec spec;
+  spec.anatomy = a;
+  spec.gravity_I = Vec3::Zero();
+  spec.feathers = true;
+  const Bird b = build_bird(spec);
+  const mb::Model& m = b.model;
+  const Gait gait(gp);
+  const mb::PrescribedMotion motion = gait_motion(b, gait, gait);
+  mb::State s(m);
+  VecX qdd = VecX::Zero(m.nq);
+  motion(0.0, s.q, s.qd, qdd);
+  settle_feathers(b, s);
+  mb::Integrator integ(m);
+  mb::Loads loads(m);
+  mb::Data d(m);
+  const double T = 1.0 / gp.f, dt = T / steps_per_period;
+  PeriodAverage P(T), D(T);
+  PowerBalanceReport r;
+  const long n = static_cast<long>(periods) * steps_per_period;
+  for (long i = 0; i <= n; ++i) {
+    if (i > 0) integ.step_rk4(m, motion, loads, dt, s, d);
+    integ.evaluate(m, motion, loads, s, d);
+    const double p = mechanical_power(b, s.q, s.qd, d.tau);
+    P.add(s.t, p);
+    D.add(s.t, feather_dissipation(b, d.rate));
+    if (i >= n - steps_per_period) r.P_max = std::max(r.P_max, std::abs(p));
+  }
+  r.P_mean = P.mean();
+  r.P_diss_mean = D.mean();
   r.steps = n;
   return r;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "flapsim/bird/bird.hpp"
 
@@ -48,5 +49,20 @@ struct SpreadReport {
 };
 SpreadReport feather_spread_check(const AnatomySpec& a, const GaitParams& g, int periods,
                                   int steps_per_period);
+
+/// Body fixed, no gravity, wings on the gait, feathers settled then integrated (RK4): over the
+/// last period, the mean joint power (eq. 7, power.hpp) and the mean power dissipated by the
+/// feather dampers. For a periodic motion they are equal (kinetic energy, tendon and spring
+/// energies return to their values), whatever the feathers do: an energy-consistency check of
+/// torques, feathers and tendons together.
+struct PowerBalanceReport {
+  double P_mean = 0.0;       ///< W, (1/T) ∫ Σ τ q̇ dt over the last period
+  double P_diss_mean = 0.0;  ///< W, (1/T) ∫ Σ C q̇_m² dt over the last period
+  double P_max = 0.0;        ///< W, max |P(t)| over the last period
+  long steps = 0;
+  double rel_error() const { return std::abs(P_mean - P_diss_mean) / P_diss_mean; }
+};
+PowerBalanceReport power_balance_check(const AnatomySpec& a, const GaitParams& g, int periods,
+                                       int steps_per_period);
 
 }  // namespace flapsim::bird
