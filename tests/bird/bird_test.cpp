@@ -186,3 +186,13 @@ TEST(BirdPower, MeanJointPowerEqualsFeatherDissipation) {
   EXPECT_GT(r.P_diss_mean, 1.0);  // the dampers do work: the check is not vacuous
   EXPECT_LT(r.rel_error(), 1e-6) << r.P_mean << " vs " << r.P_diss_mean;
 }
+
+// The momentum drift is RK4's discretisation error: halving dt divides it by ~16 (measured
+// 1.42e-9, 8.9e-11, 5.5e-12 at 250, 500, 1000 steps per period: order 4.00, 4.00).
+TEST(BirdMomentum, DriftConvergesAtFourthOrder) {
+  const auto a = fb::AnatomySpec::ibis();
+  const fb::MomentumReport c = fb::momentum_check(a, fig6(), false, 2, 250);
+  const fb::MomentumReport f = fb::momentum_check(a, fig6(), false, 2, 500);
+  EXPECT_GE(std::log2(c.rel_linear() / f.rel_linear()), 4.0 - 0.3);
+  EXPECT_GE(std::log2(c.rel_angular() / f.rel_angular()), 4.0 - 0.3);
+}

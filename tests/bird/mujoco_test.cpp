@@ -4,6 +4,8 @@
 // by entry.
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +46,7 @@ TEST(MujocoCrossCheck, MassMatrixAndBiasForcesMatch) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<mjtNum> M(m->nv * m->nv);
+  double worst_M = 0, worst_b = 0;
   for (int trial = 0; trial < 5; ++trial) {
     VecX q(b.model.nq), qd(b.model.nq);
     for (int i = 0; i < b.model.nq; ++i) {
@@ -64,8 +67,12 @@ TEST(MujocoCrossCheck, MassMatrixAndBiasForcesMatch) {
         // Two O(n) recursions in double precision: agreement to ~1e-15 relative; 1e-12.
         EXPECT_NEAR(M[i * m->nv + j], data.M(i, j), 1e-12 * Mscale) << i << "," << j;
       EXPECT_NEAR(d->qfrc_bias[i], data.tau[i], 1e-12 * bscale) << i;
+      worst_b = std::max(worst_b, std::abs(d->qfrc_bias[i] - data.tau[i]) / bscale);
+      for (int j = 0; j < m->nv; ++j)
+        worst_M = std::max(worst_M, std::abs(M[i * m->nv + j] - data.M(i, j)) / Mscale);
     }
   }
+  std::printf("max relative difference: M %.2e, bias %.2e\n", worst_M, worst_b);
   mj_deleteData(d);
   mj_deleteModel(m);
 }
