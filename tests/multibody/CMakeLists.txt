@@ -4,3 +4,12 @@ flapsim_test(multibody_tests
           checks_test.cpp
   LIBS flapsim::multibody
   TIMEOUT 300)
+
+# Optional cross-check against MuJoCo (Debian: libmujoco-dev).
+find_path(FLAPSIM_MUJOCO_INCLUDE mujoco/mujoco.h)
+find_library(FLAPSIM_MUJOCO_LIB mujoco)
+if(FLAPSIM_MUJOCO_INCLUDE AND FLAPSIM_MUJOCO_LIB)
+  flapsim_test(multibody_mujoco_tests SOURCES mujoco_test.cpp
+    LIBS flapsim::multibody ${FLAPSIM_MUJOCO_LIB})
+  target_include_directories(multibody_mujoco_tests PRIVATE ${FLAPSIM_MUJOCO_INCLUDE})
+endif()
