@@ -61,13 +61,15 @@ StepReport solve_step(std::vector<Line>& lines, const std::vector<std::vector<Ve
     BackEdge back;
     if (L.before.started) {
       for (std::size_t k = 0; k < L.before.geometry.size(); ++k)
-        back.x.push_back(L.before.geometry[k].x + dt * L.before.u[k]);
+        back.x.push_back(L.before.geometry[k].x +
+                         dt * (p.convection ? *p.convection : L.before.u[k]));
       back.eta = arc_fraction(L.before.geometry);
       back.panel_eta = L.before.panel_eta;
       back.panel_gamma = L.before.panel_gamma;
     } else {  // first step: the line starts with Gamma = 0, from where the fluid was a dt ago
       for (std::size_t k = 0; k < L.geometry.size(); ++k)
-        back.x.push_back(L.geometry[k].x + dt * (u_flow[l][k] - L.geometry[k].v));
+        back.x.push_back(L.geometry[k].x +
+                         dt * ((p.convection ? *p.convection : u_flow[l][k]) - L.geometry[k].v));
       back.eta = arc_fraction(L.geometry);
       back.panel_eta = front_nodes(L.geometry, p.spacing);
       back.panel_gamma.assign(back.panel_eta.size() - 1, 0.0);

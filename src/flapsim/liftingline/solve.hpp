@@ -27,6 +27,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct LineParams {
   double tolerance = 1e-8;  ///< relative: max|Gamma_KJ - Gamma| <= tolerance max|Gamma_KJ|
   int max_iterations = 500;
   bool self_induction = true;  ///< include bound lines + this step's sheets in u_k
+  /// Velocity that carries the sheet's back edge (m/s). Empty: the fluid velocity at each
+  /// point (the flow solver's case). A prescribed wake that moves with a uniform stream sets it
+  /// to that stream, so that the released bound line moves exactly like the wake.
+  std::optional<Vec3> convection;
 };
 
 struct PointResult {
