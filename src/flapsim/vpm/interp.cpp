@@ -33,6 +33,39 @@ inline Axis axis_nodes(int i0, int m, int n, bool periodic) {
   return ax;
 }
 
+// Tensor-product weights and node indices of one point's stencil (M^3 entries; weight 0 and
+// index 0 for nodes outside an unbounded grid).
+template <int M>
+inline void point_stencil(Kernel kernel, const Grid& g, const std::array<bool, 3>& periodic,
+                          double x, double y, double z, double* w, std::size_t* id) {
+  Stencil1 st[3];
+  Axis ax[3];
+  const double xs[3] = {x, y, z};
+  for (int a = 0; a < 3; ++a) {
+    st[a] = stencil1(kernel, (xs[a] - g.origin[a]) / g.h);
+    ax[a] = axis_nodes(st[a].i0, M, g.n[a], periodic[a]);
+    for (int b = 0; b < M; ++b)
+      if (!ax[a].valid[b]) {
+        st[a].w[b] = 0.0;
+        ax[a].idx[b] = 0;
+      }
+  }
+  const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
+  int q = 0;
+  for (int kk = 0; kk < M; ++kk) {
+    const double wz = st[2].w[kk];
+    const std::size_t oz = n01 * std::size_t(ax[2].idx[kk]);
+    for (int jj = 0; jj < M; ++jj) {
+      const double wyz = st[1].w[jj] * wz;
+      const std::size_t oyz = oz + n0 * std::size_t(ax[1].idx[jj]);
+      for (int ii = 0; ii < M; ++ii, ++q) {
+        w[q] = st[0].w[ii] * wyz;
+        id[q] = oyz + std::size_t(ax[0].idx[ii]);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Interpolator::Interpolator(const Grid& grid, std::array<bool, 3> periodic, Kernel kernel)
@@ -98,35 +131,25 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
     for (std::size_t q = 0; q < np; ++q) order_[fill[block_of_[q]]++] = q;
   }
 
-  const int n0 = grid_.n[0], n1 = grid_.n[1];
   auto scatter_block = [&](int b) {
+    double w[216];
+    std::size_t id[216];
+    const int m3 = m * m * m;
+    double* o0 = omega.c[0].data();
+    double* o1 = omega.c[1].data();
+    double* o2 = omega.c[2].data();
     for (std::size_t r = block_start_[b]; r < block_start_[b + 1]; ++r) {
       const std::size_t q = order_[r];
-      Stencil1 st[3];
-      Axis ax[3];
-      for (int a = 0; a < 3; ++a) {
-        st[a] = stencil1(kernel_, (p.x[a][q] - grid_.origin[a]) / grid_.h);
-        ax[a] = axis_nodes(st[a].i0, m, grid_.n[a], periodic_[a]);
-      }
+      if (m == 4)
+        point_stencil<4>(kernel_, grid_, periodic_, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
+      else
+        point_stencil<6>(kernel_, grid_, periodic_, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
       const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
                    a2 = p.alpha[2][q] * inv_h3;
-      for (int kk = 0; kk < m; ++kk) {
-        if (!ax[2].valid[kk]) continue;
-        const double wz = st[2].w[kk];
-        for (int jj = 0; jj < m; ++jj) {
-          if (!ax[1].valid[jj]) continue;
-          const double wyz = st[1].w[jj] * wz;
-          const std::size_t row = static_cast<std::size_t>(n0) *
-                                  (ax[1].idx[jj] + static_cast<std::size_t>(n1) * ax[2].idx[kk]);
-          for (int ii = 0; ii < m; ++ii) {
-            if (!ax[0].valid[ii]) continue;
-            const double w = st[0].w[ii] * wyz;
-            const std::size_t id = row + ax[0].idx[ii];
-            omega.c[0][id] += w * a0;
-            omega.c[1][id] += w * a1;
-            omega.c[2][id] += w * a2;
-          }
-        }
+      for (int t = 0; t < m3; ++t) {
+        o0[id[t]] += w[t] * a0;
+        o1[id[t]] += w[t] * a1;
+        o2[id[t]] += w[t] * a2;
       }
     }
   };
@@ -153,34 +176,22 @@ void Interpolator::m2p(const std::vector<const double*>& fields,
   const int nf = static_cast<int>(fields.size());
   FLAPSIM_CHECK(nf <= 16, "m2p: at most 16 fields at once");
   const int m = kernel_support(kernel_);
-  const int n0 = grid_.n[0], n1 = grid_.n[1];
+  const int m3 = m * m * m;
   const long long np = static_cast<long long>(npoints);
 #pragma omp parallel for schedule(static)
   for (long long q = 0; q < np; ++q) {
-    Stencil1 st[3];
-    Axis ax[3];
-    for (int a = 0; a < 3; ++a) {
-      st[a] = stencil1(kernel_, (x[a][q] - grid_.origin[a]) / grid_.h);
-      ax[a] = axis_nodes(st[a].i0, m, grid_.n[a], periodic_[a]);
+    double w[216];
+    std::size_t id[216];
+    if (m == 4)
+      point_stencil<4>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
+    else
+      point_stencil<6>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
+    for (int f = 0; f < nf; ++f) {
+      const double* fv = fields[f];
+      double acc = 0.0;
+      for (int t = 0; t < m3; ++t) acc += w[t] * fv[id[t]];
+      out[f][q] = acc;
     }
-    double acc[16] = {};
-    for (int kk = 0; kk < m; ++kk) {
-      if (!ax[2].valid[kk]) continue;
-      const double wz = st[2].w[kk];
-      for (int jj = 0; jj < m; ++jj) {
-        if (!ax[1].valid[jj]) continue;
-        const double wyz = st[1].w[jj] * wz;
-        const std::size_t row = static_cast<std::size_t>(n0) *
-                                (ax[1].idx[jj] + static_cast<std::size_t>(n1) * ax[2].idx[kk]);
-        for (int ii = 0; ii < m; ++ii) {
-          if (!ax[0].valid[ii]) continue;
-          const double w = st[0].w[ii] * wyz;
-          const std::size_t id = row + ax[0].idx[ii];
-          for (int f = 0; f < nf; ++f) acc[f] += w * fields[f][id];
-        }
-      }
-    }
-    for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
   }
 }
 

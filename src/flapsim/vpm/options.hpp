@@ -28,6 +28,12 @@ struct OutflowOptions {
   double rate = 0.0;    ///< 1/s, damping rate at the end of the zone
 };
 
+/// How the vorticity is made solenoidal (reproject.hpp).
+enum class ReprojectionMethod {
+  Curl,      ///< omega <- curl_h(u[omega]): div_h omega = 0 to round-off
+  Gradient,  ///< omega <- omega - grad_h phi, lap phi = div_h omega: gentler, not round-off
+};
+
 struct VpmOptions {
   Grid grid;  ///< nodes, spacing h (m) and origin (m, frame D)
   std::array<Boundary, 3> bc{Boundary::Unbounded, Boundary::Unbounded, Boundary::Unbounded};
@@ -42,7 +48,9 @@ struct VpmOptions {
   int remesh_interval = 1;       ///< remesh every k steps (k >= 1)
   double drop_threshold = 1e-8;  ///< drop remeshed particles with |alpha| below this * max|alpha|
   bool reproject = true;
-  int reproject_interval = 20;  ///< steps between reprojections (paper: 20)
+  ReprojectionMethod reprojection = ReprojectionMethod::Curl;
+  int reproject_iterations = 2;  ///< defect corrections of the Curl method (reproject.hpp)
+  int reproject_interval = 20;   ///< steps between reprojections (paper: 20)
   // Regularisation / subgrid model
   Regularisation regularisation = Regularisation::None;
   int filter_interval = 1;    ///< steps between filter applications

@@ -2,15 +2,37 @@
 
 namespace flapsim::vpm {
 
-void reproject_curl(PoissonSolver& poisson, const Stencils& st, VectorField& omega,
-                    VectorField& u_scratch) {
-  poisson.velocity(omega, u_scratch);
-  st.curl(u_scratch, omega);
+void reproject_curl(PoissonSolver& poisson, const Stencils& st, VectorField& omega, int iterations,
+                    VectorField& A, VectorField& r, VectorField& ur) {
+  const std::size_t N = st.grid().size();
+  for (auto* f : {&A, &r, &ur})
+    for (auto& c : f->c) c.resize(N);
+  poisson.velocity(omega, A);
+  for (int it = 0; it < iterations; ++it) {
+    st.curl(A, r);
+    for (int c = 0; c < 3; ++c) {
+      const long long n = static_cast<long long>(N);
+      double* rc = r.c[c].data();
+      const double* wc = omega.c[c].data();
+#pragma omp parallel for schedule(static)
+      for (long long i = 0; i < n; ++i) rc[i] = wc[i] - rc[i];
+    }
+    poisson.velocity(r, ur);
+    for (int c = 0; c < 3; ++c) {
+      const long long n = static_cast<long long>(N);
+      double* ac = A.c[c].data();
+      const double* uc = ur.c[c].data();
+#pragma omp parallel for schedule(static)
+      for (long long i = 0; i < n; ++i) ac[i] += uc[i];
+    }
+  }
+  st.curl(A, omega);
 }
 
 void reproject_gradient(PoissonSolver& poisson, const Stencils& st, VectorField& omega,
                         ScalarField& div, ScalarField& phi) {
   st.divergence(omega, div);
+  phi.v.resize(div.v.size());
   poisson.scalar(div, phi);
   const Grid& g = st.grid();
   // grad_h phi with the D1 stencils (row 0 of the gradient of (phi, phi, phi)); allocates, as

@@ -72,6 +72,7 @@ struct VpmSolver::Impl {
   VectorField omega_b, u_b, omega_sum;  // bound vorticity, its velocity, wake + bound
   bool has_bound = false, bound_valid = false, wake_valid = false, diag_valid = false;
   std::vector<double> scratch;
+  ScalarField div_scratch, phi_scratch;
   double t = 0.0;
   long nstep = 0;
   long cfl_violations = 0;
@@ -248,6 +249,14 @@ struct VpmSolver::Impl {
       throw RunError(nstep, "vorticity", "non-finite vorticity or energy on the grid");
   }
 
+  void reproject(VectorField& w) {
+    if (opt.reprojection == ReprojectionMethod::Curl) {
+      reproject_curl(poisson, st, w, opt.reproject_iterations, u_w, rhs, omega_sum);
+    } else {
+      reproject_gradient(poisson, st, w, div_scratch, phi_scratch);
+    }
+  }
+
   void invalidate() {
     wake_valid = false;
     diag_valid = false;
@@ -350,7 +359,7 @@ struct VpmSolver::Impl {
     interp.p2m(p, omega_w);
     if (do_remesh) {
       if (do_filter && opt.filter_sigma > 0) st.filter4(omega_w, opt.filter_sigma, scratch);
-      if (do_reproj) reproject_curl(poisson, st, omega_w, u_w);
+      if (do_reproj) reproject(omega_w);
       particles_from_grid(omega_w, opt.drop_threshold, d.dropped_vorticity, d.dropped_abs);
       tot_dropped += d.dropped_vorticity;
     }
@@ -391,6 +400,9 @@ struct VpmSolver::Impl {
     std::size_t w = 0;
     Vec3 lost = Vec3::Zero();
     for (std::size_t q = 0; q < np; ++q) {
+      if (!std::isfinite(p.x[0][q] + p.x[1][q] + p.x[2][q] + p.alpha[0][q] + p.alpha[1][q] +
+                         p.alpha[2][q]))
+        throw RunError(nstep, "particles", "non-finite position or strength");
       std::array<double, 3> x{p.x[0][q], p.x[1][q], p.x[2][q]};
       for (int a = 0; a < 3; ++a) x[a] = interp.wrap(a, x[a]);
       if (!interp.inside(x)) {
@@ -570,7 +582,7 @@ void VpmSolver::q_criterion(ScalarField& q) {
 void VpmSolver::reproject_now() {
   Impl& m = *impl_;
   m.interp.p2m(m.p, m.omega_w);
-  reproject_curl(m.poisson, m.st, m.omega_w, m.u_w);
+  m.reproject(m.omega_w);
   Vec3 dropped = Vec3::Zero();
   double dabs = 0.0;
   m.particles_from_grid(m.omega_w, m.opt.drop_threshold, dropped, dabs);

@@ -106,7 +106,7 @@ double Stencils::stretching_diffusion(const VectorField& u, const VectorField& o
         double g2 = 0.0;
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) g2 += G[r][c] * G[r][c];
-        mx = std::max(mx, g2);
+        if (!(g2 <= mx)) mx = g2;  // lets a NaN through
         const double w0 = omega.c[0][id], w1 = omega.c[1][id], w2 = omega.c[2][id];
         for (int r = 0; r < 3; ++r) {
           double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;  // (omega . grad) u_r
@@ -123,7 +123,8 @@ double Stencils::stretching_diffusion(const VectorField& u, const VectorField& o
     slab_max[k] = mx;
   }
   double mx = 0.0;
-  for (double v : slab_max) mx = std::max(mx, v);
+  for (double v : slab_max)
+    if (!(v <= mx)) mx = v;
   return std::sqrt(mx);
 }
 

@@ -1,0 +1,174 @@
+// VpmSolver API: bound vorticity (induces velocity, is not advected, lasts one step), sampling
+// with/without it, free stream, CFL reporting, errors naming the step, determinism.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <limits>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/vpm/solver.hpp"
+#include "flapsim/vpm/vortex_flows.hpp"
+
+using namespace flapsim;
+using namespace flapsim::vpm;
+
+namespace {
+
+VpmOptions small_box(int n = 24) {
+  VpmOptions o;
+  o.grid.n = {n, n, n};
+  o.grid.h = 3.0 / n;
+  o.grid.origin = Vec3(-1.5, -1.5, -1.5);
+  o.u_inf = Vec3(-0.3, 0.0, 0.1);
+  return o;
+}
+
+RingSpec ring() {
+  RingSpec r;
+  r.R = 0.8;
+  r.a = 0.3;
+  return r;
+}
+
+}  // namespace
+
+TEST(VpmSolver, EmptyFlowSamplesTheFreeStream) {
+  VpmSolver s(small_box());
+  std::vector<Vec3> u;
+  s.sample_velocity({Vec3(0.1, 0.2, -0.3)}, u);
+  EXPECT_EQ(u[0], Vec3(-0.3, 0.0, 0.1));
+}
+
+TEST(VpmSolver, BoundVorticityInducesVelocityForOneStepAndIsNotAdvected) {
+  VpmSolver s(small_box());
+  // A bound segment along y at the origin, 9 points, strength Gamma ds along y.
+  std::vector<Vec3> x, a;
+  const double gamma = 0.5, ds = 0.1;
+  for (int i = -4; i <= 4; ++i) {
+    x.emplace_back(0.0, i * ds, 0.0);
+    a.emplace_back(0.0, gamma * ds, 0.0);
+  }
+  s.set_bound_vorticity(x, a, 0.25);
+  const std::vector<Vec3> probe{Vec3(0.0, 0.0, 0.5)};
+  std::vector<Vec3> u_all, u_wake;
+  s.sample_velocity(probe, u_all, Include::All);
+  s.sample_velocity(probe, u_wake, Include::WakeOnly);
+  EXPECT_EQ(u_wake[0], s.options().u_inf);  // no wake yet: free stream only
+  // Biot-Savart of a segment of length L = 0.9 seen from distance d = 0.5 on its bisector:
+  // |u| = Gamma/(4 pi d) * 2 sin(theta), tan(theta) = (L/2)/d, along dl x r = y x z = +x.
+  // The smoothing (eps = 0.25 < d) and the discrete points change it by < 5%.
+  const double th = std::atan(0.45 / 0.5);
+  const double expect = gamma / (4 * kPi * 0.5) * 2 * std::sin(th);
+  const Vec3 du = u_all[0] - u_wake[0];
+  EXPECT_NEAR(du[0], expect, 0.05 * expect);
+  EXPECT_NEAR(du[1], 0.0, 1e-3 * expect);
+  EXPECT_EQ(s.particles().size(), 0u);  // not advected, not turned into particles
+  s.step(0.01);
+  EXPECT_EQ(s.particles().size(), 0u);
+  s.sample_velocity(probe, u_all, Include::All);  // forgotten after the step
+  EXPECT_EQ(u_all[0], s.options().u_inf);
+}
+
+TEST(VpmSolver, BoundVorticityActsOnTheWake) {
+  // The same ring with and without a bound segment nearby: the wake moves differently.
+  VpmSolver s1(small_box()), s2(small_box());
+  for (VpmSolver* s : {&s1, &s2}) s->add_vorticity_field(gaussian_ring(s->grid(), ring()));
+  s2.set_bound_vorticity({Vec3(0, 0, 0)}, {Vec3(0.0, 0.2, 0.0)}, 0.3);
+  s1.step(0.05);
+  s2.step(0.05);
+  const Vec3 dI = s2.diagnostics().linear_impulse - s1.diagnostics().linear_impulse;
+  EXPECT_GT(dI.norm(), 1e-6);
+}
+
+TEST(VpmSolver, SampledGradientMatchesFiniteDifferenceOfSampledVelocity) {
+  VpmSolver s(small_box(32));
+  s.add_vorticity_field(gaussian_ring(s.grid(), ring()));
+  const Vec3 x(0.31, -0.22, 0.17);
+  std::vector<Mat3> G;
+  s.sample_velocity_gradient({x}, G);
+  const double d = 1e-4;
+  for (int c = 0; c < 3; ++c) {
+    std::vector<Vec3> up, um;
+    Vec3 e = Vec3::Zero();
+    e[c] = d;
+    s.sample_velocity({x + e}, up);
+    s.sample_velocity({x - e}, um);
+    const Vec3 col = (up[0] - um[0]) / (2 * d);
+    // Two different discretisations of the same derivative (FD-then-interpolate vs the
+    // derivative of the interpolant): they agree to the 4th-order FD error at a/h = 3.2.
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(G[0](r, c), col[r], 0.03 * G[0].norm());
+  }
+}
+
+TEST(VpmSolver, ReportsLagrangianCflExcessAndContinues) {
+  VpmOptions o = small_box();
+  o.lcfl_limit = 0.05;
+  VpmSolver s(o);
+  s.add_vorticity_field(gaussian_ring(o.grid, ring()));
+  const Diagnostics& d = s.step(0.05);
+  EXPECT_GT(d.lcfl, 0.05);
+  EXPECT_EQ(s.cfl_violations(), 1);
+  EXPECT_EQ(d.cfl_violations, 1);
+}
+
+TEST(VpmSolver, BlowUpThrowsRunErrorNamingTheStep) {
+  VpmSolver s(small_box());
+  s.add_vorticity_field(gaussian_ring(s.grid(), ring()));
+  s.step(0.01);
+  try {
+    s.step(100.0);  // dt max|grad u| far above lcfl_blowup
+    FAIL() << "no RunError";
+  } catch (const RunError& e) {
+    EXPECT_EQ(e.step(), 2);
+    EXPECT_EQ(e.quantity(), "Lagrangian CFL");
+  }
+}
+
+TEST(VpmSolver, NanThrowsRunError) {
+  VpmSolver s(small_box());
+  s.add_particles({Vec3(0, 0, 0)}, {Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0)});
+  EXPECT_THROW(s.step(0.01), RunError);
+}
+
+TEST(VpmSolver, BadOptionsAreInputErrors) {
+  VpmOptions o = small_box();
+  o.remesh_interval = 0;
+  EXPECT_THROW(VpmSolver{o}, InputError);
+  o = small_box();
+  o.outflow.enabled = true;
+  o.outflow.length = 10.0;  // longer than the grid
+  EXPECT_THROW(VpmSolver{o}, InputError);
+}
+
+TEST(VpmSolver, PointsOutsideTheGridAreRejected) {
+  VpmSolver s(small_box());
+  std::vector<Vec3> u;
+  EXPECT_THROW(s.sample_velocity({Vec3(5, 0, 0)}, u), std::invalid_argument);
+  EXPECT_THROW(s.add_particles({Vec3(0, -1.49, 0)}, {Vec3(1, 0, 0)}), std::invalid_argument);
+}
+
+TEST(VpmSolver, DeterministicForAThreadCountAndRoundOffAcrossThreadCounts) {
+  auto run = [](int threads) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    VpmOptions o = small_box();
+    o.reproject_interval = 2;
+    VpmSolver s(o);
+    s.add_vorticity_field(gaussian_ring(o.grid, ring()));
+    for (int i = 0; i < 4; ++i) s.step(0.05);
+    omp_set_num_threads(saved);
+    return s.particles();
+  };
+  const Particles a = run(2), b = run(2), c = run(1);
+  ASSERT_EQ(a.size(), b.size());
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(a.alpha[k], b.alpha[k]);  // bit-identical
+  ASSERT_EQ(a.size(), c.size());
+  double amax = 0, dmax = 0;
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      amax = std::max(amax, std::fabs(a.alpha[k][i]));
+      dmax = std::max(dmax, std::fabs(a.alpha[k][i] - c.alpha[k][i]));
+    }
+  EXPECT_LT(dmax, 1e-12 * amax);  // round-off (FFTW's threaded plans sum in another order)
+}

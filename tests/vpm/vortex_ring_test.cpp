@@ -1,0 +1,29 @@
+// Vortex ring (issue 4 acceptance): a thin Gaussian-core ring (a/R = 0.2) travels over more
+// than one radius at Saffman's speed within 3%; circulation and impulse are kept within 1%.
+#include <gtest/gtest.h>
+
+#include "flapsim/vpm/validation.hpp"
+#include "flapsim/vpm/vortex_flows.hpp"
+
+using namespace flapsim::vpm;
+
+TEST(VortexRing, SaffmanConstantIsExact) {
+  // C = (1 + ln 2 - gamma_E)/2 = 0.5579657...: the "0.558" of Saffman (1970).
+  EXPECT_NEAR(saffman_gaussian_constant(), 0.5579657, 1e-7);
+}
+
+TEST(VortexRing, TranslatesAtSaffmansSpeed) {
+  RingCase c;  // n = 64 (a/h = 3.7), R = 1, a = 0.2, inviscid, 1.1 R of travel, moving frame
+  const RingResult r = run_vortex_ring(c);
+  RecordProperty("speed_measured", std::to_string(r.speed_measured));
+  RecordProperty("rel_error", std::to_string(r.rel_error));
+  // 3% (issue 4). Measured -1.4%: the thin-core formula itself omits O((a/R)^2) terms, about
+  // -1% at a/R = 0.2 (Fukumoto & Moffatt 2000), and the rest is resolution (-2.7% at a/h = 2.7).
+  EXPECT_LT(std::fabs(r.rel_error), 0.03)
+      << "measured " << r.speed_measured << " ref " << r.speed_reference;
+  EXPECT_GT(r.steps * c.dt * r.speed_reference, c.R);  // at least one radius of travel
+  // Conservation within 1% (issue 4): circulation (meridional half-plane) and linear impulse.
+  EXPECT_LT(r.circulation_rel_change, 0.01);
+  EXPECT_LT(r.impulse_rel_change, 0.01);
+  EXPECT_LE(r.max_lcfl, 0.5);
+}
