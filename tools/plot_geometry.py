@@ -70,7 +70,7 @@ def main():
     for j, k in enumerate(poses):
         draw(axes[0][j], data[k], "top")
         draw(axes[1][j], data[k], "rear")
-        axes[0][j].set_title(f"pose {k}", fontsize=9)
+        axes[0][j].set_title(f"t/T = {k}/{max(data) + 1}", fontsize=9)
     axes[0][0].set_ylabel("top view: X (m)")
     axes[1][0].set_ylabel("rear view: -Z (m)")
     for ax in axes[1]:

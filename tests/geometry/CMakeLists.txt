@@ -6,3 +6,7 @@ flapsim_test(geometry_tests
 # Writes the CSV that tools/plot_geometry.py draws (docs/geometry.md); not a test.
 add_executable(geometry_figure_csv geometry_figure_csv.cpp)
 target_link_libraries(geometry_figure_csv PRIVATE flapsim_options flapsim::geometry)
+
+# The literal appendix-C relaxation on the synthetic wings (docs/geometry.md); not a test.
+add_executable(geometry_appendix_c_study appendix_c_study.cpp)
+target_link_libraries(geometry_appendix_c_study PRIVATE flapsim_options flapsim::geometry)

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     out << pose << ',' << kind << ',' << i << ',' << x.x() << ',' << x.y() << ',' << x.z() << '\n';
   };
   for (int k = 0; k < n_poses; ++k) {
-    const testing::SyntheticWing wing = testing::make_wing(testing::period_pose(k, n_poses));
+    const testing::SyntheticWing wing = testing::make_wing(testing::paper_gait_pose(k, n_poses));
     const WingContour c = build_wing_contour(wing.points);
     for (std::size_t i = 0; i < c.leading_edge.points.size(); ++i)
       row(k, "leading_edge", i, c.leading_edge.points[i]);
@@ -58,8 +58,8 @@ int main(int argc, char** argv) {
       row(k, "section_le", i, line.points[i].leading);
       row(k, "section_te", i, line.points[i].trailing);
     }
-    std::printf("pose %d: first-guess max|c.t| = %.3g, extracted %.3g after %d Newton iterations\n",
-                k, guess.max_residual, line.max_residual, line.iterations);
+    std::printf("pose %d: first-guess max|c.t| = %.3g, extracted %.3g after %d iterations\n", k,
+                guess.max_residual, line.max_residual, line.iterations);
   }
   return 0;
 }

@@ -272,6 +272,31 @@ TEST(LiftingLine, FirstGuessIsNotOrthogonalButExtractionIs) {
   EXPECT_LE(line.max_residual, opt.tolerance);
 }
 
+TEST(LiftingLine, WarmStartFromPreviousStepGivesSameLineFaster) {
+  // Two phases 1/240 of a period apart (a time step of ~1 ms at 4 Hz).
+  const WingContour c0 = build_wing_contour(make_wing(testing::paper_gait_pose(30, 240)).points);
+  const WingContour c1 = build_wing_contour(make_wing(testing::paper_gait_pose(31, 240)).points);
+  ExtractionOptions opt;
+  const LiftingLine prev = extract_lifting_line(c0, opt);
+  const LiftingLine cold = extract_lifting_line(c1, opt);
+  opt.n_points = 47;  // the point count may change between steps
+  const LiftingLine cold47 = extract_lifting_line(c1, opt);
+  opt.warm_start = &prev;
+  const LiftingLine warm47 = extract_lifting_line(c1, opt);
+  opt.n_points = 40;
+  const LiftingLine warm = extract_lifting_line(c1, opt);
+  std::printf("iterations: cold %d, warm %d (47 points: cold %d, warm %d)\n", cold.iterations,
+              warm.iterations, cold47.iterations, warm47.iterations);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_LT(warm47.iterations, cold47.iterations);
+  // Same solution: both converged to |c.t| <= 1e-10 from different starts; the sections then
+  // agree to ~1e-10 x chord (0.3 m); 1e-9 m leaves a margin.
+  for (std::size_t k = 0; k < cold.points.size(); ++k)
+    EXPECT_LT((warm.points[k].position - cold.points[k].position).norm(), 1e-9);
+  for (std::size_t k = 0; k < cold47.points.size(); ++k)
+    EXPECT_LT((warm47.points[k].position - cold47.points[k].position).norm(), 1e-9);
+}
+
 TEST(LiftingLine, ReportsNonConvergence) {
   const WingContour c = build_wing_contour(make_wing(testing::paper_gait_pose(12, 24)).points);
   ExtractionOptions opt;

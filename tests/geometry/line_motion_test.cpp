@@ -49,7 +49,7 @@ TEST(LineMotion, RigidTranslationOfWingGivesExactVelocity) {
     err = std::max(err, (m.velocity - v).norm());
   std::printf("rigid translation, re-extracted: max velocity error %.2e m/s\n", err);
   // Both extractions converge to |c.t| <= 1e-10, so their sections agree to ~1e-10 x 0.3 m;
-  // over dt = 1e-3 s that is 3e-8 m/s; 1e-6 m/s leaves room for the Newton path.
+  // over dt = 1e-3 s that is 3e-8 m/s; 1e-6 m/s leaves room for the solver path.
   EXPECT_LT(err, 1e-6);
 }
 
@@ -75,7 +75,7 @@ TEST(LineMotion, RigidRotationGivesExactAngularVelocity) {
       "rigid rotation, re-extracted: angular velocity error %.2e rad/s, velocity %.2e m/s\n", werr,
       verr);
   // Section frames agree to ~1e-10 rad between the two extractions: 1e-7 rad/s over dt; 1e-5
-  // leaves room for the tangent of the tip point (taken from its neighbour) and the Newton path.
+  // leaves room for the tangent of the tip point (taken from its neighbour) and the solver path.
   EXPECT_LT(werr, 1e-5);
   EXPECT_LT(verr, 1e-6);
 }

@@ -245,22 +245,38 @@ LiftingLine extract_lifting_line(const WingContour& contour, const ExtractionOpt
   FLAPSIM_CHECK(options.tangent_baseline >= 0.0, "extraction needs tangent_baseline >= 0");
   const double baseline = options.tangent_baseline;
 
-  // Grid sequencing: solve on 5, 9, 17, ... uniform points (from the paper's first guess d = 0
-  // on the coarsest), interpolate each solution to the next level as its starting point, and
-  // finish on the requested distribution.
-  std::vector<std::vector<double>> levels;
-  for (int n = 5; n < static_cast<int>(u.size()); n = 2 * n - 1)
-    levels.push_back(uniform_distribution(n));
-  levels.push_back(u);
-  VecX d = VecX::Zero(static_cast<Eigen::Index>(levels.front().size()) - 1);
   Sections s;
   int total = 0;
-  for (std::size_t l = 0; l < levels.size(); ++l) {
-    if (l > 0) d = interpolate_d(levels[l - 1], d, levels[l]);
-    const bool last = l + 1 == levels.size();
-    // Coarse levels only need to be close: 1e-6 is well inside the fast-convergence basin.
-    const double tol = last ? options.tolerance : std::max(options.tolerance, 1e-6);
-    total += solve(contour, levels[l], baseline, tol, options.max_iterations, d, s);
+  VecX d;
+  bool done = false;
+  if (options.warm_start && options.warm_start->points.size() >= 2) {
+    // Previous sections as d(u) = b - a, interpolated linearly in u (d_0 from its root).
+    const auto& w = options.warm_start->points;
+    std::vector<double> wu(w.size());
+    VecX wd(static_cast<Eigen::Index>(w.size()) - 1);
+    for (std::size_t k = 0; k < w.size(); ++k) wu[k] = w[k].u;
+    for (std::size_t k = 0; k + 1 < w.size(); ++k)
+      wd[static_cast<Eigen::Index>(k)] = w[k].b - w[k].a;
+    d = interpolate_d(wu, wd, u);
+    total += solve(contour, u, baseline, options.tolerance, options.max_iterations, d, s);
+    done = max_abs(s.r) <= options.tolerance;
+  }
+  if (!done) {
+    // Grid sequencing: solve on 5, 9, 17, ... uniform points (from the paper's first guess d = 0
+    // on the coarsest), interpolate each solution to the next level as its starting point, and
+    // finish on the requested distribution.
+    std::vector<std::vector<double>> levels;
+    for (int n = 5; n < static_cast<int>(u.size()); n = 2 * n - 1)
+      levels.push_back(uniform_distribution(n));
+    levels.push_back(u);
+    d = VecX::Zero(static_cast<Eigen::Index>(levels.front().size()) - 1);
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      if (l > 0) d = interpolate_d(levels[l - 1], d, levels[l]);
+      const bool last = l + 1 == levels.size();
+      // Coarse levels only need to be close: 1e-6 is well inside the fast-convergence basin.
+      const double tol = last ? options.tolerance : std::max(options.tolerance, 1e-6);
+      total += solve(contour, levels[l], baseline, tol, options.max_iterations, d, s);
+    }
   }
   const double res = max_abs(s.r);
   if (!(res <= options.tolerance)) {

@@ -11,17 +11,20 @@
 // - Stations: the mean (a_k + b_k)/2 of section k is m_k = m_0 + (1 - m_0) u_k, where u_k is the
 //   distribution (0 at the root, 1 at the tip; uniform by default). The tip section is the wing
 //   tip itself (a = b = 1, chord 0). The root section is the orthogonal section that touches the
-//   root closure (shoulder - s4 tip): min(a_0, b_0) = 0, so no section leaves the wing.
-// - Tangent t_k: derivative of the quadratic through P_{k-1}, P_k, P_{k+1} (one-sided through
-//   P_0..P_2 at the root, P_{N-3}..P_{N-1} at the tip), parameterised by the chord length between
-//   points: second order for any spacing.
-// - First guess (the paper's): a_k = b_k = u_k, the quarter points between edge samples at the
-//   same normalised position. Then the unknowns d_k = b_k - a_k (k < N-1) are solved from the N-1
-//   orthogonality residuals r_k = (T_k - L_k)/|T_k - L_k| . t_k by Newton's method with a line
-//   search (Jacobian by coloured finite differences). Appendix C's point-by-point relaxation of
-//   the same conditions amplifies short waves along the line by about
-//   (3c/16h)|tan(sweep_LE) - tan(sweep_TE)| (c chord, h spacing): it diverges on finely sampled
-//   tapered wings, hence Newton (docs/geometry.md).
+//   root chord (shoulder - trailing root point): min(a_0, b_0) = 0, so no section leaves the wing.
+// - Tangent t_k ("the line passing through the two closest quarter-chord line points", appendix
+//   C, taken at the scale of the chord): the secant of the line of points over an arc length of
+//   tangent_baseline x c_k centred on P_k (c_k the local chord; never shorter than the two
+//   neighbouring segments; clamped at the ends). With the neighbours' secant alone the solver
+//   fails on finely sampled wings folded at the wrist (the sections would have to fan round the
+//   wrist and cross behind it); over one chord it converges for all N tried (docs/geometry.md).
+// - Solution: from the paper's first guess (a_k = b_k = u_k: quarter points between edge
+//   samples at the same normalised position), the unknowns d_k = b_k - a_k (k < N-1) are solved
+//   from the N-1 residuals r_k = (T_k - L_k)/|T_k - L_k| . t_k by Levenberg-Marquardt (Jacobian
+//   by finite differences), on 5, 9, 17, ... points first, each level started from the previous
+//   one. This imposes the conditions appendix C iterates towards; its literal point-by-point
+//   relaxation diverges or leaves the wing on these wings at N = 200 and on folded poses at any
+//   N (tests/geometry/appendix_c_study.cpp).
 // - Converged when max_k |r_k| <= tolerance (the sine of the worst orthogonality error). If not
 //   within max_iterations, or if a converged section leaves the contour, throws RunError (step
 //   -1, quantity "lifting-line extraction"): never a silent result.
@@ -40,6 +43,8 @@
 
 namespace flapsim::geometry {
 
+struct LiftingLine;
+
 /// Twist angle (rad) at a lifting-line point given its position (m, frame of the contour).
 using TwistFunction = std::function<double(const Vec3& position)>;
 
@@ -48,8 +53,12 @@ struct ExtractionOptions {
   std::vector<double> distribution;  // optional u_k: strictly increasing, u_0 = 0, u_{N-1} = 1
   double tolerance = 1e-10;          // on max_k |chord_dir . line_dir|
   int max_iterations = 100;          // Levenberg-Marquardt iterations per grid level
-  double tangent_baseline = 1.0;     // tangent secant length / local chord (see above)
+  double tangent_baseline = 1.0;     // tangent secant length / local chord, >= 0 (see above)
   TwistFunction twist;               // optional
+  // Optional warm start (e.g. the previous time step's line of the same wing): its sections,
+  // interpolated in u, start the solver on the requested distribution directly; if that fails
+  // to converge, the extraction starts again from the first guess. Not owned; may be null.
+  const LiftingLine* warm_start = nullptr;
 };
 
 struct LinePoint {
@@ -68,7 +77,7 @@ struct LinePoint {
 
 struct LiftingLine {
   std::vector<LinePoint> points;  // root (index 0) to tip
-  int iterations = 0;             // Newton iterations used
+  int iterations = 0;             // Levenberg-Marquardt iterations used (all levels)
   double max_residual = 0.0;      // max_k |chord_dir . line_dir| before twist
 };
 
@@ -76,7 +85,8 @@ struct LiftingLine {
 std::vector<double> uniform_distribution(int n);
 
 /// The paper's first guess: quarter points between leading- and trailing-edge samples at the
-/// same normalised arc length u_k (not orthogonal to the chord). Same fields as the result.
+/// same normalised arc length u_k (not orthogonal to the chord). Same fields as the result;
+/// tangents as in the extraction with the given tangent_baseline (in chords).
 LiftingLine first_guess_line(const WingContour& contour, const std::vector<double>& distribution,
                              double tangent_baseline);
 
