@@ -335,8 +335,10 @@ void run_elliptic(const Params& prm, scenario::RunContext& ctx) {
       M[c.name] = outcome_json(o);
       const double e_cl = std::abs(o.cl / o.cl_prandtl - 1),
                    e_cdi = std::abs(o.cdi / o.cdi_prandtl - 1);
-      ok =
-          ok && o.converged && o.closure.norm() <= 1e-10 * std::max(o.closure_scale, 1e-30) + 1e-14;
+      ok = ok && o.converged;
+      // Closure is exact with the prescribed wake; with the VPM the flow solver's own
+      // discretisation (stretching, reprojection, edges) changes int omega: reported only.
+      if (c.wake == "prescribed") ok = ok && o.closure.norm() <= 1e-10 * o.closure_scale + 1e-14;
       if (n == ns.back()) {  // the tolerances apply to the finest resolution
         ok = ok && e_cl <= tol_cl && e_cdi <= tol_cdi && o.gamma_err <= tol_g;
         ctx.result.headline[c.name] = {{"CL/CL_prandtl", o.cl / o.cl_prandtl},
@@ -354,7 +356,7 @@ void run_elliptic(const Params& prm, scenario::RunContext& ctx) {
       {"CL", "Prandtl 2 pi alpha / (1 + 2/AR), within tolerance.cl at the finest resolution"},
       {"CDi", "CL^2 / (pi AR), within tolerance.cdi"},
       {"gamma", "elliptic Gamma0 sqrt(1 - (2y/b)^2), Gamma0 = 2 U S CL / (pi b), |2y/b| <= 0.9"},
-      {"closure_int_omega", "<= 1e-10 |bound|: bound + shed vorticity integrate to zero"},
+      {"closure_int_omega", "<= 1e-10 |bound| (prescribed wake): bound + shed integrate to zero"},
       {"tolerance.cl", tol_cl},
       {"tolerance.cdi", tol_cdi},
       {"tolerance.gamma", tol_g}};
@@ -407,9 +409,10 @@ void run_remap(const Params& prm, scenario::RunContext& ctx) {
                            "tolerance.wake of its maximum"},
                           {"tolerance.force", tol},
                           {"tolerance.wake", tolw}};
-  ctx.result.passed = a.converged && r.converged && M["CL_rel_diff"] <= tol &&
-                      M["CDi_rel_diff"] <= tol && du / umax <= tolw &&
-                      r.closure.norm() <= 1e-10 * r.closure_scale + 1e-14;
+  ctx.result.passed =
+      a.converged && r.converged && M["CL_rel_diff"] <= tol && M["CDi_rel_diff"] <= tol &&
+      du / umax <= tolw &&
+      (c.wake != "prescribed" || r.closure.norm() <= 1e-10 * r.closure_scale + 1e-14);
   ctx.result.headline = {{"CL_rel_diff", M["CL_rel_diff"]}, {"CDi_rel_diff", M["CDi_rel_diff"]}};
 }
 
