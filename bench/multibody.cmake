@@ -1,5 +1,5 @@
 # multibody: hybrid-dynamics evaluation of the 18-coordinate two-arm skeleton and of the same
-# tree with 2x6 massless flaps (2 rotations each), one core. When Debian's libmujoco-dev is
+# tree with 2x6 massless vanes (2 rotations each), one core. When Debian's libmujoco-dev is
 # installed, the same 18-coordinate tree's mj_forward is timed in the same run as the anchor.
 flapsim_bench(multibody_bench SOURCES ${CMAKE_CURRENT_LIST_DIR}/multibody_bench.cpp
   LIBS flapsim::multibody)

@@ -2,10 +2,10 @@
 // LDLT on the free block, driven torques, massless rates) and one RK4 step.
 //  - Skeleton18: base (Tx Ty Tz Rz Ry Rx) free + two 6-joint arms prescribed, 18 coordinates.
 //  - Skeleton18AllFree: same tree, all 18 coordinates free (18x18 solve).
-//  - WithFlaps: skeleton + 2x6 massless flaps with 2 first-order rotations each (42
+//  - WithVanes: skeleton + 2x6 massless vanes with 2 first-order rotations each (42
 //    coordinates), point springs between neighbouring flap tips and across, one load per flap.
 // Anchor: MuJoCo 2.2.2 mj_forward on an 18-coordinate tree ~5 µs on this machine class.
-// Targets: Skeleton18 <= 5 µs, WithFlaps <= 10 µs.
+// Targets: Skeleton18 <= 5 µs, WithVanes <= 10 µs.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -46,7 +46,7 @@ struct Setup {
       s.qd[c] = 2.0 * U(g);
       qdd[c] = 20.0 * U(g);
     }
-    for (int f : tree.flap_frames) loads.add(f, Vec3(-0.1, 0, 0), Vec3(U(g), U(g), U(g)));
+    for (int f : tree.vane_frames) loads.add(f, Vec3(-0.1, 0, 0), Vec3(U(g), U(g), U(g)));
   }
 };
 
@@ -71,7 +71,7 @@ void BM_HybridSkeleton18AllFree(benchmark::State& st) {
   Setup S(samples::two_arm_tree(true));
   run_hybrid(st, S);
 }
-void BM_HybridWithFlaps(benchmark::State& st) {
+void BM_HybridWithVanes(benchmark::State& st) {
   Setup S(samples::two_arm_tree(false, 6));
   run_hybrid(st, S);
 }
@@ -96,7 +96,7 @@ void BM_CrbaSkeleton18(benchmark::State& st) {
     benchmark::DoNotOptimize(S.d.M.data());
   }
 }
-void BM_Rk4StepWithFlaps(benchmark::State& st) {
+void BM_Rk4StepWithVanes(benchmark::State& st) {
   Setup S(samples::two_arm_tree(false, 6));
   const PrescribedMotion motion = samples::arm_motion(S.tree, 0.2, 0.6, 4.0);
   Integrator integ(S.tree.model);
@@ -144,11 +144,11 @@ void BM_MujocoForwardSkeleton18(benchmark::State& st) {
 
 BENCHMARK(BM_HybridSkeleton18)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HybridSkeleton18AllFree)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_HybridWithFlaps)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HybridWithVanes)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AbaSkeleton18AllFree)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RneaSkeleton18)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrbaSkeleton18)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Rk4StepWithFlaps)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Rk4StepWithVanes)->Unit(benchmark::kMicrosecond);
 #ifdef FLAPSIM_HAVE_MUJOCO
 BENCHMARK(BM_MujocoForwardSkeleton18)->Unit(benchmark::kMicrosecond);
 #endif

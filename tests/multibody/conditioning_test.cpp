@@ -1,5 +1,5 @@
 // Conditioning over the gait range: the 18-coordinate two-arm tree (base Tx Ty Tz Rz Ry Rx; each
-// arm shoulder Ry Rx Rz, elbow Rz, wrist Ry Rz) at shoulder-X ("flap") angles of 60°, 89° and
+// arm shoulder Ry Rx Rz, elbow Rz, wrist Ry Rz) at shoulder-X ("vane") angles of 60°, 89° and
 // exactly 90°, where the shoulder's Y–X–Z chain is singular (the Z axis aligns with the Y axis).
 #include <gtest/gtest.h>
 

@@ -16,7 +16,7 @@ TEST(Massless, RelaxesExponentiallyUnderConstantTorque) {
   const double K = 8.0, C = 0.04, q_rest = 0.1, tau = 0.3;
   ModelBuilder b;
   const int f =
-      b.add_frame("flap", -1, JointType::Ry, Vec3(0.1, 0.2, 0.3), samples::rot(Vec3(1, 2, 3), 0.4));
+      b.add_frame("vane", -1, JointType::Ry, Vec3(0.1, 0.2, 0.3), samples::rot(Vec3(1, 2, 3), 0.4));
   b.set_role(b.coord_of(f), Role::MasslessFirstOrder);
   b.set_joint_spring(b.coord_of(f), K, C, q_rest);
   const Model m = b.build();
@@ -41,7 +41,7 @@ TEST(Massless, RelaxesExponentiallyUnderConstantTorque) {
   EXPECT_NEAR(s.q[0], q_rest + tau / K, 1e-6 * tau / K);  // 400 steps = 20 time constants
 }
 
-// In a tree of massless flaps linked by point springs and loaded by forces and couples, the
+// In a tree of massless vanes linked by point springs and loaded by forces and couples, the
 // first-order rate of each flap coordinate is (Σ Jᵀ F − K (q − q_rest)) / C with the point
 // Jacobians of every load on the subtree: an independent evaluation, equal to round-off.
 TEST(Massless, RateIsJacobianTransposeBalance) {
@@ -54,7 +54,7 @@ TEST(Massless, RateIsJacobianTransposeBalance) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   State s(m);
   for (int c = 0; c < m.nq; ++c) s.q[c] = 0.5 * U(g);
-  for (int f : t.flap_frames)
+  for (int f : t.vane_frames)
     L.add(f, Vec3(-0.1 * (1 + U(g)), 0, 0), Vec3(U(g), U(g), U(g)), Vec3(U(g), U(g), U(g)) * 0.01);
   hybrid_dynamics(m, s, VecX::Zero(m.nq), L, d);
   const VecX rate = d.rate;
@@ -82,7 +82,7 @@ TEST(Massless, RateIsJacobianTransposeBalance) {
 }
 
 // The massless subtree passes its loads to its parent as a weld would: the free base's
-// accelerations with massless flaps equal those of the same tree with the flap coordinates
+// accelerations with massless vanes equal those of the same tree with the flap coordinates
 // Locked at the same angles (the joint spring/damper torque is what the parent feels). Same
 // equations, different code paths: round-off, 1e-10 relative.
 TEST(Massless, ParentFeelsLoadsAsThroughAWeld) {
@@ -97,7 +97,7 @@ TEST(Massless, ParentFeelsLoadsAsThroughAWeld) {
   for (int c : m.massless) b.set_role(c, Role::Locked, s.q[c]);
   const Model welded = b.build();
   Loads L(m);
-  for (int f : t.flap_frames)
+  for (int f : t.vane_frames)
     L.add(f, Vec3(-0.15, 0, 0), Vec3(U(g), U(g), U(g)), Vec3(U(g), U(g), U(g)) * 0.01);
   L.add(t.hand[0], Vec3(0, 0.05, 0), Vec3(0.3, 0.2, -1.0));
   const VecX qdd_p = VecX::Constant(m.nq, 0.7);
@@ -126,7 +126,7 @@ TEST(Massless, RestCouplingFollowsReferenceCoordinate) {
   const int arm = b.add_frame("arm", -1, JointType::Rz);
   b.set_body(arm, 1.0, Vec3(0.1, 0, 0), Mat3::Identity() * 0.01);
   b.set_role(b.coord_of(arm), Role::Prescribed);
-  const int flap = b.add_frame("flap", arm, JointType::Rx, Vec3(0.2, 0, 0));
+  const int flap = b.add_frame("vane", arm, JointType::Rx, Vec3(0.2, 0, 0));
   b.set_role(b.coord_of(flap), Role::MasslessFirstOrder);
   b.set_joint_spring(b.coord_of(flap), 8.0, 0.04, 0.05);
   b.set_rest_coupling(b.coord_of(flap), b.coord_of(arm), 0.5);

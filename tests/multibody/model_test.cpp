@@ -33,7 +33,7 @@ TEST(ModelBuilder, RejectsFreeCoordinateWithoutMass) {
 
 TEST(ModelBuilder, RejectsMasslessCoordinateWithMassOrWithoutDamping) {
   ModelBuilder b;
-  const int f = b.add_frame("flap", -1, JointType::Rx);
+  const int f = b.add_frame("vane", -1, JointType::Rx);
   b.set_role(b.coord_of(f), Role::MasslessFirstOrder);
   EXPECT_THAT([&] { b.build(); }, ::testing::ThrowsMessage<InputError>(HasSubstr("C > 0")));
   b.set_joint_spring(b.coord_of(f), 1.0, 0.1);
@@ -43,12 +43,12 @@ TEST(ModelBuilder, RejectsMasslessCoordinateWithMassOrWithoutDamping) {
 
 TEST(ModelBuilder, RejectsFreeCoordinateBelowMasslessOne) {
   ModelBuilder b;
-  const int f = b.add_frame("flap", -1, JointType::Rx);
+  const int f = b.add_frame("vane", -1, JointType::Rx);
   b.set_role(b.coord_of(f), Role::MasslessFirstOrder);
   b.set_joint_spring(b.coord_of(f), 1.0, 0.1);
   b.add_frame("child", f, JointType::Ry);
   EXPECT_THAT([&] { b.build(); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("massless subtree of 'flap'")));
+              ::testing::ThrowsMessage<InputError>(HasSubstr("massless subtree of 'vane'")));
 }
 
 TEST(ModelBuilder, RejectsBadInputs) {

@@ -29,7 +29,9 @@ void newton_euler(const Model& m, const VecX& qd, const VecX& qdd, bool inertial
   for (int i = 0; i < n; ++i) {
     const Frame& fr = m.frames[i];
     Vec3 F = Vec3::Zero(), N = Vec3::Zero();
-    if (inertial) {
+    // Massless subtrees carry no inertial forces: their motion is not needed (and their frames'
+    // velocities and accelerations are left as they were).
+    if (inertial && m.subtree_mass[i] > 0.0) {
       Vec3 w = Vec3::Zero(), v = Vec3::Zero(), dw = Vec3::Zero(), a = Vec3::Zero();
       if (fr.parent >= 0) {
         const int p = fr.parent;
@@ -187,7 +189,8 @@ void crba_after_kinematics(const Model& m, Data& d) {
     d.ch[p] += d.ch[i];
     d.cI[p] += d.cI[i];
   }
-  d.M.setZero();
+  // Entries of M are written for ancestor pairs of massive subtrees only; the others are
+  // structurally zero and stay at the zero Data was created with.
   for (int i = 0; i < n; ++i) {
     const int c = m.frames[i].coord;
     if (c < 0 || m.subtree_mass[i] == 0.0) continue;

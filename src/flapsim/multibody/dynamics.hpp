@@ -59,7 +59,10 @@ void forward_dynamics_aba(const Model& m, const VecX& q, const VecX& qd, const L
 ///   data.qdd  (nq) free: solved; prescribed: copied; locked and massless: 0;
 ///   data.rate (nq) q̇ for the state: massless: solved by the first-order balance; locked: 0;
 ///                  others: state.qd;
-///   data.tau  (nq) driven: generalised force imposing them; others: 0.
+///   data.tau  (nq) driven: generalised force imposing them; others: 0;
+///   data.R_I, p_I, ...: positions of all frames; velocities and accelerations of the frames
+///                  that carry mass (massless frames' are not updated: use
+///                  Integrator::evaluate or forward_kinematics with the solved rates).
 /// Throws RunError if M_ff is not positive definite (a free coordinate without inertia).
 void hybrid_dynamics(const Model& m, const State& s, const VecX& qdd_driven, const Loads& loads,
                      Data& d);

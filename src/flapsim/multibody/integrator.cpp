@@ -5,6 +5,7 @@
 #include <string>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/multibody/kinematics.hpp"
 
 namespace flapsim::multibody {
 namespace {
@@ -76,6 +77,7 @@ void Integrator::evaluate(const Model& m, const PrescribedMotion& motion, const 
   set_driven(m, motion, s.t, s, qdd_driven_);
   hybrid_dynamics(m, s, qdd_driven_, loads, d);
   for (int c : m.massless) s.qd[c] = d.rate[c];
+  forward_kinematics(m, s.q, s.qd, d);  // velocities of massless frames with their new rates
 }
 
 void Integrator::step_rk4(const Model& m, const PrescribedMotion& motion, const Loads& loads,

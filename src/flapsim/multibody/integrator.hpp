@@ -23,7 +23,8 @@ class Integrator {
 
   /// Sets the driven coordinates of s at time s.t (prescribed from `motion`, which may be empty
   /// when no coordinate is Prescribed; locked at lock value) and runs hybrid_dynamics; writes
-  /// the massless rates into s.qd. After it, d holds qdd, tau and kinematics at s.
+  /// the massless rates into s.qd. After it, d holds qdd, tau, and positions and velocities of
+  /// every frame at s (with the massless rates).
   void evaluate(const Model& m, const PrescribedMotion& motion, const Loads& loads, State& s,
                 Data& d);
   /// One RK4 step of dt (s): advances s (q, qd, t). Driven coordinates of s are set at the new

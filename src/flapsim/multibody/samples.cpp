@@ -63,10 +63,10 @@ Model random_tree(unsigned seed, int n, bool with_springs) {
 /// Tx Ty Tz Rz Ry Rx; each arm: shoulder Ry Rx Rz, elbow Rz, wrist Ry Rz, segments as cylinders
 /// along the local span axis (lengths 0.134, 0.162, 0.084 m, masses 0.02, 0.02, 0.01 kg, radius
 /// 8 mm); right arm along +Y, left along −Y. Base coordinates Free; arm coordinates Free when
-/// arms_free, else Prescribed. With flaps_per_arm > 0, massless flaps (two first-order
+/// arms_free, else Prescribed. With vanes_per_arm > 0, massless vanes (two first-order
 /// rotations each, Rx with K = 8, C = 0.04 and Rz with C = 0.04) hang along the arm, their tips
 /// linked by point springs (100 N/m) and the two innermost across (500 N/m, L0 = 0.05 m).
-TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm, bool gravity) {
+TwoArmTree two_arm_tree(bool arms_free, int vanes_per_arm, bool gravity) {
   TwoArmTree t;
   ModelBuilder b;
   int f = b.add_frame("tx", -1, JointType::Tx);
@@ -78,7 +78,7 @@ TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm, bool gravity) {
   b.set_body(f, 1.1, Vec3::Zero(), ellipsoid_inertia(1.1, 0.15, 0.06, 0.06));
   t.base = f;
   const double len[3] = {0.134, 0.162, 0.084}, mass[3] = {0.02, 0.02, 0.01}, r = 0.008;
-  std::vector<std::pair<int, Vec3>> roots[2];  // flap roots (frame, point)
+  std::vector<std::pair<int, Vec3>> roots[2];  // vane roots (frame, point)
   for (int s = 0; s < 2; ++s) {
     const double y = s == 0 ? 1.0 : -1.0;
     const std::string side = s == 0 ? "r_" : "l_";
@@ -92,8 +92,8 @@ TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm, bool gravity) {
     for (int k = 0; k < 3; ++k)
       b.set_body(seg[k], mass[k], Vec3(0, 0.5 * len[k] * y, 0),
                  cylinder_inertia(mass[k], r, len[k], 1));
-    for (int k = 0; k < flaps_per_arm; ++k) {
-      const double u = (k + 0.5) / flaps_per_arm;  // 0 tip .. 1 root, along the arm
+    for (int k = 0; k < vanes_per_arm; ++k) {
+      const double u = (k + 0.5) / vanes_per_arm;  // 0 tip .. 1 root, along the arm
       const double L = len[0] + len[1] + len[2];
       double sp = (1.0 - u) * L;  // span position from the shoulder
       int seg_i = sp > len[0] + len[1] ? 2 : sp > len[0] ? 1 : 0;
@@ -104,24 +104,24 @@ TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm, bool gravity) {
   for (int s = 0; s < 2; ++s) {
     const std::string side = s == 0 ? "r_" : "l_";
     int prev = -1;
-    for (int k = 0; k < flaps_per_arm; ++k) {
+    for (int k = 0; k < vanes_per_arm; ++k) {
       const auto& [seg, p] = roots[s][k];
-      const int a = b.add_frame(side + "flap" + std::to_string(k) + "_x", seg, JointType::Rx, p);
-      const int c = b.add_frame(side + "flap" + std::to_string(k), a, JointType::Rz);
+      const int a = b.add_frame(side + "vane" + std::to_string(k) + "_x", seg, JointType::Rx, p);
+      const int c = b.add_frame(side + "vane" + std::to_string(k), a, JointType::Rz);
       b.set_joint_spring(b.coord_of(a), 8.0, 0.04, 0.0);
       b.set_joint_spring(b.coord_of(c), 0.0, 0.04, 0.0);
       b.set_role(b.coord_of(a), Role::MasslessFirstOrder);
       b.set_role(b.coord_of(c), Role::MasslessFirstOrder);
-      t.flap_frames.push_back(c);
+      t.vane_frames.push_back(c);
       if (prev >= 0)
-        b.add_point_spring(side + "link" + std::to_string(k), prev, t.flap_tip, c, t.flap_tip,
+        b.add_point_spring(side + "link" + std::to_string(k), prev, t.vane_tip, c, t.vane_tip,
                            100.0, 0.0);
       prev = c;
     }
   }
-  if (flaps_per_arm > 0)
-    b.add_point_spring("cross", t.flap_frames[flaps_per_arm - 1], t.flap_tip,
-                       t.flap_frames[2 * flaps_per_arm - 1], t.flap_tip, 500.0, 0.05);
+  if (vanes_per_arm > 0)
+    b.add_point_spring("cross", t.vane_frames[vanes_per_arm - 1], t.vane_tip,
+                       t.vane_frames[2 * vanes_per_arm - 1], t.vane_tip, 500.0, 0.05);
   if (!gravity) b.set_gravity(Vec3::Zero());
   for (int s = 0; s < 2; ++s) {
     const std::string side = s == 0 ? "r_" : "l_";
@@ -140,12 +140,12 @@ TwoArmTree two_arm_tree(bool arms_free, int flaps_per_arm, bool gravity) {
 }
 
 /// A smooth periodic motion of the arm coordinates of a two-arm tree: q = q0 + A sin(ω t + φ)
-/// per coordinate, the same on both arms (mirror-symmetric in Y when `mirror`); flap amplitude
-/// about sX with mean `flap0` (rad).
-PrescribedMotion arm_motion(const TwoArmTree& t, double flap0, double amp, double freq) {
+/// per coordinate, the same on both arms (mirror-symmetric in Y when `mirror`); amplitude
+/// about sX with mean `sx0` (rad).
+PrescribedMotion arm_motion(const TwoArmTree& t, double sx0, double amp, double freq) {
   const double w = 2.0 * kPi * freq;
-  return [&t, flap0, amp, w](double time, VecX& q, VecX& qd, VecX& qdd) {
-    const double q0[6] = {0.1, flap0, 0.2, -0.5, 0.05, 0.5};
+  return [&t, sx0, amp, w](double time, VecX& q, VecX& qd, VecX& qdd) {
+    const double q0[6] = {0.1, sx0, 0.2, -0.5, 0.05, 0.5};
     const double A[6] = {0.05, amp, 0.5 * amp, 0.4 * amp, 0.08 * amp, 0.4 * amp};
     const double ph[6] = {-kPi / 2, 0.0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2};
     for (int s = 0; s < 2; ++s) {
