@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "flapsim/core/error.hpp"
@@ -29,6 +28,13 @@ bool parse_number(const std::string& tok, double& v) {
   return ec == std::errc() && p == e && std::isfinite(v);
 }
 
+/// Index of token `key` followed by "=", or -1.
+int key_index(const std::vector<std::string>& t, const std::string& key) {
+  for (std::size_t i = 0; i + 1 < t.size(); ++i)
+    if (t[i] == key && t[i + 1] == "=") return static_cast<int>(i);
+  return -1;
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -50,9 +56,6 @@ XfoilPolar parse_xfoil_polar(const std::string& text, const std::string& name) {
   std::vector<std::string> cols;
   int ia = -1, icl = -1, icd = -1, icm = -1;
   std::vector<double> a_deg;
-  const std::regex re_rx(R"(Re\s*=\s*([0-9.+\-Ee]+)\s*e\s*([+\-]?[0-9]+))");
-  const std::regex mach_rx(R"(Mach\s*=\s*([0-9.+\-Ee]+))");
-  const std::regex ncrit_rx(R"(Ncrit\s*=\s*([0-9.+\-Ee]+))");
 
   while (std::getline(in, ln)) {
     ++n;
@@ -83,20 +86,23 @@ XfoilPolar parse_xfoil_polar(const std::string& text, const std::string& name) {
                              "only fixed-Reynolds-number polars (XFOIL polar type 1) "
                              "are supported, got: '" +
                                  ln + "'");
-        } else if (std::regex_search(ln, std::regex(R"(\bRe\s*=)"))) {
-          std::smatch m;
-          if (!std::regex_search(ln, m, re_rx))
+        } else if (key_index(toks, "Re") >= 0) {
+          // " Mach =   0.000     Re =     0.100 e 6     Ncrit =   9.000  9.000"
+          const int i = key_index(toks, "Re");
+          double mant = 0, ex = 0;
+          if (i + 4 >= static_cast<int>(toks.size()) || toks[i + 3] != "e" ||
+              !parse_number(toks[i + 2], mant) || !parse_number(toks[i + 4], ex))
             throw InputError(where(n),
                              "cannot read the Reynolds number (expected 'Re = 0.100 e 6')");
-          double mant = 0, ex = 0;
-          if (!parse_number(m[1], mant) || !parse_number(m[2], ex))
-            throw InputError(where(n), "bad number in the Reynolds number '" + m[0].str() + "'");
           p.re = mant * std::pow(10.0, ex);
           if (!(p.re > 0)) throw InputError(where(n), "Reynolds number must be > 0");
-          if (std::regex_search(ln, m, mach_rx) && !parse_number(m[1], p.mach))
-            throw InputError(where(n), "bad Mach number '" + m[1].str() + "'");
-          if (std::regex_search(ln, m, ncrit_rx) && !parse_number(m[1], p.ncrit))
-            throw InputError(where(n), "bad Ncrit '" + m[1].str() + "'");
+          const int im = key_index(toks, "Mach"), in = key_index(toks, "Ncrit");
+          if (im >= 0 &&
+              (im + 2 >= static_cast<int>(toks.size()) || !parse_number(toks[im + 2], p.mach)))
+            throw InputError(where(n), "bad Mach number");
+          if (in >= 0 &&
+              (in + 2 >= static_cast<int>(toks.size()) || !parse_number(toks[in + 2], p.ncrit)))
+            throw InputError(where(n), "bad Ncrit");
           have_re = true;
           re_line = n;
         } else if (lower(toks[0]) == "alpha") {
