@@ -317,9 +317,10 @@ nlohmann::json outcome_json(const WingOutcome& o) {
 // ---- elliptic-wing ----------------------------------------------------------------------------
 void run_elliptic(const Params& prm, scenario::RunContext& ctx) {
   WingConfig base = wing_config(prm);
-  const std::vector<double> ars{base.AR, prm.real("wing.second_aspect_ratio")};
-  std::vector<int> ns{base.n / 2, base.n};
-  if (ctx.quick) ns = {base.n / 2};
+  // --quick: the first aspect ratio only (both resolutions: the tolerances apply to the finer).
+  std::vector<double> ars{base.AR, prm.real("wing.second_aspect_ratio")};
+  if (ctx.quick) ars.resize(1);
+  const std::vector<int> ns{base.n / 2, base.n};
   const double tol_cl = prm.real("tolerance.cl"), tol_cdi = prm.real("tolerance.cdi"),
                tol_g = prm.real("tolerance.gamma");
   bool ok = true;
