@@ -1,0 +1,102 @@
+// Wall time of one Poisson solve (src/flapsim/vpm/poisson.hpp) on n^3 nodes, fully unbounded
+// (the domain is doubled to (2n)^3), on 1 and 2 threads: the 3-component velocity (the solve
+// the VPM step uses), the 3-component stream function and the scalar solve. Counters: ns per
+// grid point, peak resident memory of the process (getrusage), and the relative L2/max velocity
+// errors on the compact C-infinity bump of poisson_reference.hpp (the accuracy of that run).
+//
+//   ./vpm_poisson_bench --benchmark_filter=Velocity   (docs/performance/vpm_poisson.md)
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include "flapsim/vpm/poisson.hpp"
+#include "flapsim/vpm/poisson_reference.hpp"
+
+namespace {
+
+using namespace flapsim;
+using namespace flapsim::vpm;
+
+double peak_rss_mib() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+Grid blob_grid(int n) {
+  Grid g;
+  g.n = {n, n, n};
+  g.h = 2.0 / n;
+  g.origin = Vec3::Constant(-1.0 + 0.5 * g.h);
+  return g;
+}
+
+enum class What { Velocity, Streamfunction, Scalar };
+
+void run(benchmark::State& state, What what, GreenKernel kernel, CurlMethod curl) {
+  const int n = int(state.range(0));
+  const Grid g = blob_grid(n);
+  PoissonOptions o;
+  o.kernel = kernel;
+  o.curl = curl;
+  o.threads = int(state.range(1));
+  o.planner = FftPlanner::Measure;
+  PoissonSolver solver(g, o);
+  BumpBlob blob;
+  VectorField w, uref, u = make_vector_field(g);
+  sample(
+      g, [&](const Vec3& x) { return blob.omega(x); }, w);
+  ScalarField f{w.c[0]}, phi = make_scalar_field(g);
+  for (auto _ : state) {
+    switch (what) {
+      case What::Velocity:
+        solver.velocity(w, u);
+        break;
+      case What::Streamfunction:
+        solver.streamfunction(w, u);
+        break;
+      case What::Scalar:
+        solver.scalar(f, phi);
+        break;
+    }
+    benchmark::ClobberMemory();
+  }
+  const double points = double(g.size());
+  state.counters["ns_per_point"] = benchmark::Counter(
+      points * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+  if (what == What::Velocity) {
+    sample(
+        g, [&](const Vec3& x) { return blob.velocity(x); }, uref);
+    const FieldError e = field_error(u, uref);
+    state.counters["err_l2"] = e.l2_rel;
+    state.counters["err_max"] = e.max_rel;
+  }
+}
+
+void BM_Velocity_Hej6(benchmark::State& s) {
+  run(s, What::Velocity, GreenKernel::Hej6, CurlMethod::GreenGradient);
+}
+void BM_Velocity_Hej2(benchmark::State& s) {
+  run(s, What::Velocity, GreenKernel::Hej2, CurlMethod::GreenGradient);
+}
+void BM_VelocitySpectralCurl_Hej6(benchmark::State& s) {
+  run(s, What::Velocity, GreenKernel::Hej6, CurlMethod::Spectral);
+}
+void BM_Streamfunction_Hej6(benchmark::State& s) {
+  run(s, What::Streamfunction, GreenKernel::Hej6, CurlMethod::GreenGradient);
+}
+void BM_Scalar_Hej6(benchmark::State& s) {
+  run(s, What::Scalar, GreenKernel::Hej6, CurlMethod::GreenGradient);
+}
+
+#define FLAPSIM_POISSON_ARGS \
+  ArgsProduct({{64, 128}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)
+BENCHMARK(BM_Velocity_Hej6)->FLAPSIM_POISSON_ARGS;
+BENCHMARK(BM_Velocity_Hej2)->FLAPSIM_POISSON_ARGS;
+BENCHMARK(BM_VelocitySpectralCurl_Hej6)->FLAPSIM_POISSON_ARGS;
+BENCHMARK(BM_Streamfunction_Hej6)->FLAPSIM_POISSON_ARGS;
+BENCHMARK(BM_Scalar_Hej6)->FLAPSIM_POISSON_ARGS;
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,393 @@
+// FFT Poisson solver (poisson.hpp): domain doubling along unbounded axes, spectral along periodic
+// ones, regularised Green's functions (green.hpp), batched axis-by-axis FFTW transforms that skip
+// the lines known to be zero (the padded half of the source, the padded half of the output).
+//
+// Spectral layout (per component, x fastest): X = M0/2+1 complex values along x (r2c), M1 along
+// y, M2 along z, where M = 2n on an unbounded axis and n on a periodic one. The Green's spectra
+// are even (G) or odd along one axis (grad G) in every index, so they are stored "folded":
+// F_d = M_d/2+1 real values per axis, looked up at min(m, M-m) with the sign of m for the odd ones.
+#include "flapsim/vpm/poisson.hpp"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/vpm/green.hpp"
+
+namespace flapsim::vpm {
+namespace {
+
+std::mutex& fftw_mutex() {  // the FFTW planner is not re-entrant
+  static std::mutex m;
+  return m;
+}
+
+void init_fftw_threads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    fftw_init_threads();
+    fftw_make_planner_thread_safe();
+  });
+}
+
+struct Plans {
+  fftw_plan fx = nullptr, fy = nullptr, fz = nullptr;  // forward x (r2c), y, z
+  fftw_plan bz = nullptr, by = nullptr, bx = nullptr;  // backward z, y, x (c2r)
+};
+
+}  // namespace
+
+int order(GreenKernel k) {
+  switch (k) {
+    case GreenKernel::Hej2:
+      return 2;
+    case GreenKernel::Hej4:
+      return 4;
+    case GreenKernel::Hej6:
+      return 6;
+    case GreenKernel::Hej8:
+      return 8;
+  }
+  return 2;
+}
+
+struct PoissonSolver::Impl {
+  Grid grid;
+  PoissonOptions opt;
+  int nthreads = 1;
+  std::array<int, 3> n{}, M{}, F{};
+  std::array<bool, 3> unb{};
+  std::size_t X = 0, ncplx = 0;          // complex length along x; complex values per component
+  fftw_complex* buf = nullptr;           // 3 * ncplx
+  std::vector<double> G;                 // folded Green's spectrum (scale included)
+  std::array<std::vector<double>, 3> S;  // folded |d/dx_d G| spectra (scale included)
+  std::array<std::vector<int>, 3> fold;  // spectral index -> folded index, per axis
+  std::array<std::vector<double>, 3>
+      sgn;       // spectral index -> sign of the wavenumber (0 at 0/Nyquist)
+  Plans p3, p1;  // for 3 components and for 1
+
+  Impl(const Grid& g, const PoissonOptions& o);
+  ~Impl();
+  void build_green();
+  void make_plans(Plans& p, int ncomp, unsigned flags);
+  void forward(const std::vector<double>* const* in, int ncomp, const Plans& p);
+  void backward(std::vector<double>* const* out, int ncomp, const Plans& p);
+  void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
+  std::size_t gidx(int f0, int f1, int f2) const {
+    return std::size_t(f0) + std::size_t(F[0]) * (std::size_t(f1) + std::size_t(F[1]) * f2);
+  }
+};
+
+PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt(o) {
+  FLAPSIM_CHECK(g.h > 0.0, "PoissonSolver: grid spacing h must be > 0");
+  FLAPSIM_CHECK(o.eps_over_h > 0.0, "PoissonSolver: eps_over_h must be > 0");
+  for (int d = 0; d < 3; ++d) {
+    n[d] = g.n[d];
+    unb[d] = o.bc[d] == Boundary::Unbounded;
+    FLAPSIM_CHECK(n[d] >= (unb[d] ? 2 : 1), "PoissonSolver: too few nodes on an axis");
+    M[d] = unb[d] ? 2 * n[d] : n[d];
+    F[d] = M[d] / 2 + 1;
+    fold[d].resize(M[d]);
+    sgn[d].resize(M[d]);
+    for (int m = 0; m < M[d]; ++m) {
+      fold[d][m] = std::min(m, M[d] - m);
+      sgn[d][m] = (m == 0 || 2 * m == M[d]) ? 0.0 : (2 * m < M[d] ? 1.0 : -1.0);
+    }
+  }
+  X = std::size_t(F[0]);
+  ncplx = X * std::size_t(M[1]) * std::size_t(M[2]);
+  nthreads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  buf = fftw_alloc_complex(3 * ncplx);
+  FLAPSIM_CHECK(buf != nullptr, "PoissonSolver: out of memory for the FFT buffer");
+  {
+    init_fftw_threads();
+    std::lock_guard<std::mutex> lock(fftw_mutex());
+    fftw_plan_with_nthreads(nthreads);
+    const unsigned flags = o.planner == FftPlanner::Measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+    make_plans(p3, 3, flags);
+    make_plans(p1, 1, flags);
+  }
+  build_green();
+}
+
+PoissonSolver::Impl::~Impl() {
+  std::lock_guard<std::mutex> lock(fftw_mutex());
+  for (Plans* p : {&p3, &p1})
+    for (fftw_plan q : {p->fx, p->fy, p->fz, p->bz, p->by, p->bx})
+      if (q) fftw_destroy_plan(q);
+  fftw_free(buf);
+}
+
+void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
+  const int x = int(X), m1 = M[1], m2 = M[2];
+  const int nc = int(ncplx);
+  double* rb = reinterpret_cast<double*>(buf);
+  {  // x: r2c in place on the lines j < n1, k < n2 (the others are zero padding)
+    fftw_iodim dim{M[0], 1, 1};
+    fftw_iodim hm[3] = {{n[1], 2 * x, x}, {n[2], 2 * x * m1, x * m1}, {ncomp, 2 * nc, nc}};
+    p.fx = fftw_plan_guru_dft_r2c(1, &dim, 3, hm, rb, buf, flags);
+    fftw_iodim hb[3] = {{n[1], x, 2 * x}, {n[2], x * m1, 2 * x * m1}, {ncomp, nc, 2 * nc}};
+    p.bx = fftw_plan_guru_dft_c2r(1, &dim, 3, hb, buf, rb, flags | FFTW_DESTROY_INPUT);
+  }
+  {  // y: all kx, planes k < n2
+    fftw_iodim dim{m1, x, x};
+    fftw_iodim hm[3] = {{x, 1, 1}, {n[2], x * m1, x * m1}, {ncomp, nc, nc}};
+    p.fy = fftw_plan_guru_dft(1, &dim, 3, hm, buf, buf, FFTW_FORWARD, flags);
+    p.by = fftw_plan_guru_dft(1, &dim, 3, hm, buf, buf, FFTW_BACKWARD, flags);
+  }
+  {  // z: all (kx, ky)
+    fftw_iodim dim{m2, x * m1, x * m1};
+    fftw_iodim hm[2] = {{x * m1, 1, 1}, {ncomp, nc, nc}};
+    p.fz = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
+    p.bz = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
+  }
+  FLAPSIM_CHECK(p.fx && p.fy && p.fz && p.bz && p.by && p.bx,
+                "PoissonSolver: FFTW planning failed");
+}
+
+// Real-space Green's function and its gradient sampled on the folded index space (distance along
+// unbounded axes, wavenumber along periodic ones), then cosine (even) / sine (odd) transforms
+// along the unbounded axes give the folded spectra.
+void PoissonSolver::Impl::build_green() {
+  const double h = grid.h, eps = opt.eps_over_h * h;
+  const int ord = order(opt.kernel);
+  int du = 0;
+  double weight = 1.0;  // quadrature weight h^du of the convolution along the unbounded axes
+  for (int d = 0; d < 3; ++d)
+    if (unb[d]) {
+      ++du;
+      weight *= h;
+    }
+  const double scale = weight / (double(M[0]) * M[1] * M[2]);
+  const std::size_t nf = std::size_t(F[0]) * F[1] * F[2];
+  G.assign(nf, 0.0);
+  const bool grad_kernel = opt.curl == CurlMethod::GreenGradient;
+  for (int d = 0; d < 3; ++d) S[d].assign(grad_kernel && unb[d] ? nf : 0, 0.0);
+  auto kap = [&](int d, int f) { return 2.0 * kPi * f / (n[d] * h); };  // periodic wavenumber
+#pragma omp parallel for schedule(static) num_threads(nthreads)
+  for (int f2 = 0; f2 < F[2]; ++f2)
+    for (int f1 = 0; f1 < F[1]; ++f1)
+      for (int f0 = 0; f0 < F[0]; ++f0) {
+        const int f[3] = {f0, f1, f2};
+        double xs[3] = {0, 0, 0}, r2 = 0.0, k2 = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          if (unb[d]) {
+            xs[d] = f[d] * h;
+            r2 += xs[d] * xs[d];
+          } else {
+            k2 += kap(d, f[d]) * kap(d, f[d]);
+          }
+        }
+        const double r = std::sqrt(r2);
+        const GreenSample gs = regularised_green(du, r, std::sqrt(k2), eps, ord);
+        const std::size_t id = gidx(f0, f1, f2);
+        G[id] = gs.g * scale;
+        for (int d = 0; d < 3; ++d)
+          if (!S[d].empty()) S[d][id] = r > 0.0 ? xs[d] / r * gs.dg_dr * scale : 0.0;
+      }
+  // Transforms along the unbounded axes: REDFT00 (length n+1) is the DFT of the even extension
+  // of length 2n; RODFT00 on entries 1..n-1 that of the odd one (F_m = -i Y_{m-1}).
+  const std::array<int, 3> stride{1, F[0], F[0] * F[1]};
+  auto transform = [&](std::vector<double>& a, int axis, bool odd) {
+    int o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
+    fftw_iodim dim{odd ? n[axis] - 1 : n[axis] + 1, stride[axis], stride[axis]};
+    fftw_iodim hm[2] = {{F[o1], stride[o1], stride[o1]}, {F[o2], stride[o2], stride[o2]}};
+    if (dim.n < 1) return;
+    fftw_r2r_kind kind = odd ? FFTW_RODFT00 : FFTW_REDFT00;
+    double* p = a.data() + (odd ? stride[axis] : 0);
+    fftw_plan plan;
+    {
+      std::lock_guard<std::mutex> lock(fftw_mutex());
+      fftw_plan_with_nthreads(1);
+      plan = fftw_plan_guru_r2r(1, &dim, 2, hm, p, p, &kind, FFTW_ESTIMATE);
+    }
+    FLAPSIM_CHECK(plan, "PoissonSolver: FFTW r2r planning failed");
+    fftw_execute(plan);
+    {
+      std::lock_guard<std::mutex> lock(fftw_mutex());
+      fftw_destroy_plan(plan);
+    }
+  };
+  for (int d = 0; d < 3; ++d)
+    if (unb[d]) transform(G, d, false);
+  for (int c = 0; c < 3; ++c) {
+    if (S[c].empty()) continue;
+    for (int d = 0; d < 3; ++d)
+      if (unb[d]) transform(S[c], d, d == c);
+    // F = i sgn(m) S with S = -Y; the folded entries m = 0 and m = n are zero (odd).
+    for (double& v : S[c]) v = -v;
+    for (int f2 = 0; f2 < F[2]; ++f2)
+      for (int f1 = 0; f1 < F[1]; ++f1)
+        for (int f0 = 0; f0 < F[0]; ++f0) {
+          const int f[3] = {f0, f1, f2};
+          if (f[c] == 0 || f[c] == n[c]) S[c][gidx(f0, f1, f2)] = 0.0;
+        }
+  }
+  // Remaining gradient spectra: i k G along periodic axes (and along all axes for the
+  // Spectral curl), k the wavenumber of the (padded) axis.
+  for (int c = 0; c < 3; ++c) {
+    if (!S[c].empty()) continue;
+    S[c].assign(nf, 0.0);
+    const double dk = 2.0 * kPi / (M[c] * h);
+    for (int f2 = 0; f2 < F[2]; ++f2)
+      for (int f1 = 0; f1 < F[1]; ++f1)
+        for (int f0 = 0; f0 < F[0]; ++f0) {
+          const int f[3] = {f0, f1, f2};
+          const std::size_t id = gidx(f0, f1, f2);
+          S[c][id] = dk * f[c] * G[id];
+        }
+  }
+}
+
+void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
+  const std::size_t x = X, m1 = M[1];
+  for (int c = 0; c < ncomp; ++c) {
+    fftw_complex* b = buf + c * ncplx;
+    const double* src = in[c]->data();
+#pragma omp parallel for schedule(static) num_threads(nthreads)
+    for (int k = 0; k < M[2]; ++k) {
+      if (k >= n[2]) {  // z padding
+        std::memset(b + x * m1 * k, 0, sizeof(fftw_complex) * x * m1);
+        continue;
+      }
+      for (int j = 0; j < n[1]; ++j) {
+        double* line = reinterpret_cast<double*>(b + x * (j + m1 * k));
+        std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n[0]);
+        std::memset(line + n[0], 0, sizeof(double) * (2 * x - n[0]));
+      }
+      if (m1 > std::size_t(n[1]))  // y padding
+        std::memset(b + x * (n[1] + m1 * k), 0, sizeof(fftw_complex) * x * (m1 - n[1]));
+    }
+  }
+  fftw_execute(p.fx);
+  fftw_execute(p.fy);
+  fftw_execute(p.fz);
+}
+
+void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, const Plans& p) {
+  fftw_execute(p.bz);
+  fftw_execute(p.by);
+  fftw_execute(p.bx);
+  const std::size_t x = X, m1 = M[1];
+  for (int c = 0; c < ncomp; ++c) {
+    const fftw_complex* b = buf + c * ncplx;
+    double* dst = out[c]->data();
+#pragma omp parallel for schedule(static) num_threads(nthreads)
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        std::memcpy(dst + grid.index(0, j, k),
+                    reinterpret_cast<const double*>(b + x * (j + m1 * k)), sizeof(double) * n[0]);
+  }
+}
+
+PoissonSolver::PoissonSolver(const Grid& grid, const PoissonOptions& options)
+    : impl_(std::make_unique<Impl>(grid, options)) {}
+PoissonSolver::~PoissonSolver() = default;
+PoissonSolver::PoissonSolver(PoissonSolver&&) noexcept = default;
+PoissonSolver& PoissonSolver::operator=(PoissonSolver&&) noexcept = default;
+const Grid& PoissonSolver::grid() const { return impl_->grid; }
+const PoissonOptions& PoissonSolver::options() const { return impl_->opt; }
+
+namespace {
+void check_size(const std::vector<double>& v, std::size_t n, const char* what) {
+  FLAPSIM_CHECK(v.size() == n,
+                std::string("PoissonSolver: ") + what + " must have grid.size() values");
+}
+}  // namespace
+
+void PoissonSolver::velocity(const VectorField& omega, VectorField& u) {
+  Impl& m = *impl_;
+  for (int c = 0; c < 3; ++c) {
+    check_size(omega.c[c], m.grid.size(), "omega");
+    check_size(u.c[c], m.grid.size(), "u");
+  }
+  const std::vector<double>* in[3] = {&omega.c[0], &omega.c[1], &omega.c[2]};
+  m.forward(in, 3, m.p3);
+  fftw_complex* w0 = m.buf;
+  fftw_complex* w1 = m.buf + m.ncplx;
+  fftw_complex* w2 = m.buf + 2 * m.ncplx;
+  const int X = int(m.X), M1 = m.M[1], M2 = m.M[2];
+#pragma omp parallel for schedule(static) num_threads(m.nthreads)
+  for (int k = 0; k < M2; ++k) {
+    const int f2 = m.fold[2][k];
+    const double s2 = m.sgn[2][k];
+    for (int j = 0; j < M1; ++j) {
+      const int f1 = m.fold[1][j];
+      const double s1 = m.sgn[1][j];
+      const std::size_t row = std::size_t(X) * (j + std::size_t(M1) * k);
+      const std::size_t g = m.gidx(0, f1, f2);
+      const double* S0 = m.S[0].data() + g;
+      const double* S1 = m.S[1].data() + g;
+      const double* S2 = m.S[2].data() + g;
+      const double* sg0 = m.sgn[0].data();
+      for (int i = 0; i < X; ++i) {
+        // K = i (s0 S0, s1 S1, s2 S2);  u^ = K x w^
+        const double k0 = sg0[i] * S0[i], k1 = s1 * S1[i], k2 = s2 * S2[i];
+        const std::size_t id = row + i;
+        const double ar = w0[id][0], ai = w0[id][1];
+        const double br = w1[id][0], bi = w1[id][1];
+        const double cr = w2[id][0], ci = w2[id][1];
+        const double xr = k1 * cr - k2 * br, xi = k1 * ci - k2 * bi;  // (k x w)_x
+        const double yr = k2 * ar - k0 * cr, yi = k2 * ai - k0 * ci;
+        const double zr = k0 * br - k1 * ar, zi = k0 * bi - k1 * ai;
+        w0[id][0] = -xi;  // multiply by i
+        w0[id][1] = xr;
+        w1[id][0] = -yi;
+        w1[id][1] = yr;
+        w2[id][0] = -zi;
+        w2[id][1] = zr;
+      }
+    }
+  }
+  std::vector<double>* out[3] = {&u.c[0], &u.c[1], &u.c[2]};
+  m.backward(out, 3, m.p3);
+}
+
+void PoissonSolver::streamfunction(const VectorField& omega, VectorField& psi) {
+  Impl& m = *impl_;
+  for (int c = 0; c < 3; ++c) {
+    check_size(omega.c[c], m.grid.size(), "omega");
+    check_size(psi.c[c], m.grid.size(), "psi");
+  }
+  const std::vector<double>* in[3] = {&omega.c[0], &omega.c[1], &omega.c[2]};
+  m.forward(in, 3, m.p3);
+  m.multiply_green(3, 1.0);
+  std::vector<double>* out[3] = {&psi.c[0], &psi.c[1], &psi.c[2]};
+  m.backward(out, 3, m.p3);
+}
+
+void PoissonSolver::scalar(const ScalarField& f, ScalarField& phi) {
+  Impl& m = *impl_;
+  check_size(f.v, m.grid.size(), "f");
+  check_size(phi.v, m.grid.size(), "phi");
+  const std::vector<double>* in[1] = {&f.v};
+  m.forward(in, 1, m.p1);
+  m.multiply_green(1, -1.0);  // lap phi = f  <=>  phi = -G * f
+  std::vector<double>* out[1] = {&phi.v};
+  m.backward(out, 1, m.p1);
+}
+
+void PoissonSolver::Impl::multiply_green(int ncomp, double factor) {
+  Impl& m = *this;
+  const int X = int(m.X), M1 = m.M[1], M2 = m.M[2];
+  for (int c = 0; c < ncomp; ++c) {
+    fftw_complex* w = m.buf + c * m.ncplx;
+#pragma omp parallel for schedule(static) num_threads(m.nthreads)
+    for (int k = 0; k < M2; ++k)
+      for (int j = 0; j < M1; ++j) {
+        const double* g = m.G.data() + m.gidx(0, m.fold[1][j], m.fold[2][k]);
+        fftw_complex* row = w + std::size_t(X) * (j + std::size_t(M1) * k);
+        for (int i = 0; i < X; ++i) {
+          row[i][0] *= factor * g[i];
+          row[i][1] *= factor * g[i];
+        }
+      }
+  }
+}
+
+}  // namespace flapsim::vpm

@@ -1,0 +1,109 @@
+// Convergence studies (poisson_study.hpp).
+#include "flapsim/vpm/poisson_study.hpp"
+
+#include <cmath>
+
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::vpm {
+
+const char* to_string(StudyField f) {
+  switch (f) {
+    case StudyField::BumpBlob:
+      return "bump-blob";
+    case StudyField::SphereVortex:
+      return "sphere-vortex";
+    case StudyField::Column:
+      return "column";
+    case StudyField::PerturbedColumn:
+      return "perturbed-column";
+  }
+  return "?";
+}
+
+const char* to_string(GreenKernel k) {
+  switch (k) {
+    case GreenKernel::Hej2:
+      return "Hej2";
+    case GreenKernel::Hej4:
+      return "Hej4";
+    case GreenKernel::Hej6:
+      return "Hej6";
+    case GreenKernel::Hej8:
+      return "Hej8";
+  }
+  return "?";
+}
+
+namespace {
+StudyPoint solve_one(StudyField field, GreenKernel kernel, int n, FftPlanner planner) {
+  const bool column = field == StudyField::Column || field == StudyField::PerturbedColumn;
+  Grid g;
+  g.h = 2.0 / n;
+  g.n = {n, n, column ? n / 2 : n};
+  g.origin = Vec3(-1.0 + 0.5 * g.h, -1.0 + 0.5 * g.h, column ? 0.0 : -1.0 + 0.5 * g.h);
+  PoissonOptions o;
+  o.kernel = kernel;
+  o.planner = planner;
+  if (column) o.bc[2] = Boundary::Periodic;
+  VectorField w, uref, psiref;
+  VectorField u = make_vector_field(g), psi = make_vector_field(g);
+  StudyPoint pt;
+  pt.n = n;
+  if (column) {
+    PerturbedColumn c;
+    c.Lz = 1.0;
+    c.sharpness = 2.0;
+    if (field == StudyField::Column) c.amp = 0.0;
+    sample(
+        g, [&](const Vec3& x) { return c.omega(x); }, w);
+    sample(
+        g, [&](const Vec3& x) { return c.velocity(x); }, uref);
+  } else if (field == StudyField::BumpBlob) {
+    BumpBlob b;
+    sample(
+        g, [&](const Vec3& x) { return b.omega(x); }, w);
+    sample(
+        g, [&](const Vec3& x) { return b.velocity(x); }, uref);
+    sample(
+        g, [&](const Vec3& x) { return b.psi(x); }, psiref);
+  } else {
+    SphereVortex s;
+    s.axis = Vec3(1.0, 2.0, 3.0).normalized();
+    sample(
+        g, [&](const Vec3& x) { return s.omega(x); }, w);
+    sample(
+        g, [&](const Vec3& x) { return s.velocity(x); }, uref);
+    sample(
+        g, [&](const Vec3& x) { return s.psi(x); }, psiref);
+  }
+  PoissonSolver solver(g, o);
+  solver.velocity(w, u);
+  pt.u = field_error(u, uref);
+  if (!column) {
+    solver.streamfunction(w, psi);
+    pt.psi = field_error(psi, psiref);
+  }
+  return pt;
+}
+}  // namespace
+
+Study convergence_study(StudyField field, GreenKernel kernel, const std::vector<int>& ns,
+                        FftPlanner planner) {
+  FLAPSIM_CHECK(!ns.empty(), "convergence_study: no resolutions");
+  Study s;
+  s.field = field;
+  s.kernel = kernel;
+  for (int n : ns) s.points.push_back(solve_one(field, kernel, n, planner));
+  if (s.points.size() >= 2) {
+    const StudyPoint& a = s.points[s.points.size() - 2];
+    const StudyPoint& b = s.points.back();
+    FLAPSIM_CHECK(b.n == 2 * a.n, "convergence_study: resolutions must double");
+    s.order_u_l2 = std::log2(a.u.l2_rel / b.u.l2_rel);
+    s.order_u_max = std::log2(a.u.max_rel / b.u.max_rel);
+    if (b.psi.l2_rel > 0.0) s.order_psi_l2 = std::log2(a.psi.l2_rel / b.psi.l2_rel);
+  }
+  return s;
+}
+
+}  // namespace flapsim::vpm
