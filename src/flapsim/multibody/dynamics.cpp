@@ -166,7 +166,10 @@ void applied_forces(const Model& m, const VecX& q, const VecX& qd, const Loads& 
     d.q_applied[c] = -joint_projection(m, d, c) + loads.tau[c] + joint_spring_force(m, c, q, qd[c]);
 }
 
-void crba_after_kinematics(const Model& m, Data& d) {
+namespace {
+// CRBA; with free_only, only the entries with a Free row or column (what hybrid dynamics needs:
+// M_ff and M_df) are computed, the others keep their previous values.
+void crba_impl(const Model& m, Data& d, bool free_only) {
   const int n = static_cast<int>(m.frames.size());
   const Vec3 O = d.p_ref;
   for (int i = 0; i < n; ++i) {
@@ -202,9 +205,11 @@ void crba_after_kinematics(const Model& m, Data& d) {
     // Composite momentum for a unit rate: H_O = Ī ω + h × v, L = m v − h × ω.
     const Vec3 H = d.cI[i] * sw + d.ch[i].cross(sv);
     const Vec3 L = d.cm[i] * sv - d.ch[i].cross(sw);
+    const bool row_free = m.coords[c].role == Role::Free;
     for (int j = i; j >= 0; j = m.frames[j].parent) {
       const int cj = m.frames[j].coord;
       if (cj < 0) continue;
+      if (free_only && !row_free && m.coords[cj].role != Role::Free) continue;
       const Vec3& ej = d.axis_I[j];
       double mij;
       if (is_rotation(m.frames[j].joint))
@@ -216,6 +221,10 @@ void crba_after_kinematics(const Model& m, Data& d) {
     }
   }
 }
+
+}  // namespace
+
+void crba_after_kinematics(const Model& m, Data& d) { crba_impl(m, d, false); }
 
 void crba(const Model& m, const VecX& q, Data& d) {
   forward_kinematics(m, q, d);
@@ -341,7 +350,7 @@ void hybrid_dynamics(const Model& m, const State& s, const VecX& qdd_driven, con
       d.qdd[c] = d.qdd_tmp[c];
     }
   }
-  crba_after_kinematics(m, d);
+  crba_impl(m, d, true);
   const int nf = static_cast<int>(m.free.size());
   if (nf > 0) {
     // Symmetric diagonal scaling S M_ff S, S = diag(M_ii^-1/2): removes the spread of scales

@@ -60,6 +60,7 @@ void forward_dynamics_aba(const Model& m, const VecX& q, const VecX& qd, const L
 ///   data.rate (nq) q̇ for the state: massless: solved by the first-order balance; locked: 0;
 ///                  others: state.qd;
 ///   data.tau  (nq) driven: generalised force imposing them; others: 0;
+///   data.M    rows and columns of the free coordinates only (call crba for the full M);
 ///   data.R_I, p_I, ...: positions of all frames; velocities and accelerations of the frames
 ///                  that carry mass (massless frames' are not updated: use
 ///                  Integrator::evaluate or forward_kinematics with the solved rates).
