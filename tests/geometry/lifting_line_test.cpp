@@ -261,6 +261,42 @@ TEST(LiftingLine, TwistRotatesChordAboutLineNoseUpWhenPositive) {
   }
 }
 
+TEST(LiftingLine, LeftWingIsMirrorImageWithUpAlsoMinusZAndSameTwistSense) {
+  WingPose q = testing::paper_gait_pose(5, 24);
+  const WingPoints right = make_wing(q).points;
+  auto mirror = [](const Vec3& x) { return Vec3(x.x(), -x.y(), x.z()); };
+  WingPoints left = right;
+  left.shoulder = mirror(right.shoulder);
+  left.wrist = mirror(right.wrist);
+  left.hand_tip = mirror(right.hand_tip);
+  for (Vec3& t : left.feather_tips) t = mirror(t);
+  ExtractionOptions opt;
+  opt.twist = [](const Vec3&) { return 0.1; };
+  const LiftingLine r = extract_lifting_line(build_wing_contour(right), opt);
+  opt.side = WingSide::kLeft;
+  const LiftingLine l = extract_lifting_line(build_wing_contour(left), opt);
+  ASSERT_EQ(r.points.size(), l.points.size());
+  for (std::size_t k = 0; k < r.points.size(); ++k) {
+    // Mirror images to the solver's tolerance (sections within ~1e-10 rad of each other).
+    EXPECT_LT((l.points[k].position - mirror(r.points[k].position)).norm(), 1e-9);
+    EXPECT_LT((l.points[k].chord_dir - mirror(r.points[k].chord_dir)).norm(), 1e-8);
+    EXPECT_LT((l.points[k].up_dir - mirror(r.points[k].up_dir)).norm(), 1e-8);
+  }
+  // Flat wings at zero angles: up is -Z on both sides; positive twist puts the TE down on both.
+  WingPose flat;
+  WingPoints fr = make_wing(flat).points, fl = fr;
+  fl.shoulder = mirror(fr.shoulder);
+  fl.wrist = mirror(fr.wrist);
+  fl.hand_tip = mirror(fr.hand_tip);
+  for (Vec3& t : fl.feather_tips) t = mirror(t);
+  const LiftingLine lf = extract_lifting_line(build_wing_contour(fl), opt);
+  for (const LinePoint& p : lf.points) {
+    EXPECT_LT(p.line_dir.y(), 0.0);
+    EXPECT_LT(p.up_dir.z(), -0.99);   // -Z, tilted by the 0.1 rad twist
+    EXPECT_GT(p.chord_dir.z(), 0.0);  // trailing edge down: nose up
+  }
+}
+
 TEST(LiftingLine, FirstGuessIsNotOrthogonalButExtractionIs) {
   const WingContour c = build_wing_contour(make_wing(testing::paper_gait_pose(3, 24)).points);
   const LiftingLine guess = first_guess_line(c, uniform_distribution(40), 1.0);

@@ -105,7 +105,8 @@ void evaluate(const WingContour& c, const std::vector<double>& u, double beta, c
 }
 
 LiftingLine assemble(const Sections& s, const std::vector<double>& u, double beta,
-                     const TwistFunction& twist) {
+                     const TwistFunction& twist, WingSide side) {
+  const double hand = side == WingSide::kRight ? 1.0 : -1.0;
   const std::size_t n = u.size();
   std::vector<double> ell(n);
   for (std::size_t k = 0; k < n; ++k) ell[k] = beta * (s.trail[k] - s.lead[k]).norm();
@@ -137,8 +138,8 @@ LiftingLine assemble(const Sections& s, const std::vector<double>& u, double bet
   for (std::size_t k = 0; k < n; ++k) {
     LinePoint& p = line.points[k];
     p.twist = twist ? twist(p.position) : 0.0;
-    if (p.twist != 0.0) p.chord_dir = Eigen::AngleAxisd(p.twist, t[k]) * p.chord_dir;
-    p.up_dir = p.chord_dir.cross(t[k]).normalized();
+    if (p.twist != 0.0) p.chord_dir = Eigen::AngleAxisd(hand * p.twist, t[k]) * p.chord_dir;
+    p.up_dir = hand * p.chord_dir.cross(t[k]).normalized();
   }
   return line;
 }
@@ -233,7 +234,7 @@ LiftingLine first_guess_line(const WingContour& contour, const std::vector<doubl
     s.trail[k] = point_at(contour.trailing_edge, s.b[k]);
     s.pos[k] = 0.75 * s.lead[k] + 0.25 * s.trail[k];
   }
-  return assemble(s, distribution, baseline, {});
+  return assemble(s, distribution, baseline, {}, WingSide::kRight);
 }
 
 LiftingLine extract_lifting_line(const WingContour& contour, const ExtractionOptions& options) {
@@ -299,7 +300,7 @@ LiftingLine extract_lifting_line(const WingContour& contour, const ExtractionOpt
       throw RunError(-1, "lifting-line extraction", msg.str());
     }
   }
-  LiftingLine line = assemble(s, u, baseline, options.twist);
+  LiftingLine line = assemble(s, u, baseline, options.twist, options.side);
   line.iterations = total;
   return line;
 }

@@ -28,11 +28,14 @@
 // - Converged when max_k |r_k| <= tolerance (the sine of the worst orthogonality error). If not
 //   within max_iterations, or if a converged section leaves the contour, throws RunError (step
 //   -1, quantity "lifting-line extraction"): never a silent result.
-// - Frames: every vector in the frame of the contour (I in flapsim). up_dir = chord_dir x
-//   line_dir: for a flat right wing at zero angles (chord along -X, line along +Y) it is -Z.
+// - Frames: every vector in the frame of the contour (I in flapsim). Right wing: up_dir =
+//   chord_dir x line_dir (paper appendix C); for a flat right wing at zero angles (chord along
+//   -X, line along +Y) it is -Z. Left wing (the mirror image, line along -Y): up_dir = line_dir
+//   x chord_dir, so that it is -Z too (a mirror flips cross products).
 // - Twist (optional): a callback gives the twist angle (rad) at a line point; the chord (and up)
-//   are rotated by it about line_dir (right hand: positive = trailing edge down on the right
-//   wing = nose up). The planform, the line and the section end points do not change.
+//   are rotated by it about the spanwise axis, positive = trailing edge down = nose up on either
+//   wing (right wing: right-handed about line_dir; left wing: about -line_dir). The planform,
+//   the line and the section end points do not change.
 #pragma once
 
 #include <functional>
@@ -48,7 +51,10 @@ struct LiftingLine;
 /// Twist angle (rad) at a lifting-line point given its position (m, frame of the contour).
 using TwistFunction = std::function<double(const Vec3& position)>;
 
+enum class WingSide { kRight, kLeft };
+
 struct ExtractionOptions {
+  WingSide side = WingSide::kRight;  // sets the sign of up_dir and of the twist (see above)
   int n_points = 40;                 // N >= 3, root and tip included (ignored if distribution set)
   std::vector<double> distribution;  // optional u_k: strictly increasing, u_0 = 0, u_{N-1} = 1
   double tolerance = 1e-10;          // on max_k |chord_dir . line_dir|
@@ -66,7 +72,7 @@ struct LinePoint {
   double chord;    // m (0 at the tip)
   Vec3 chord_dir;  // unit, leading edge -> trailing edge (twisted)
   Vec3 line_dir;   // unit tangent, root -> tip
-  Vec3 up_dir;     // unit, chord_dir x line_dir
+  Vec3 up_dir;     // unit, chord_dir x line_dir (right wing) or line_dir x chord_dir (left)
   Vec3 leading;    // section end on the leading edge, m
   Vec3 trailing;   // section end on the trailing edge, m
   double a;        // normalised arc length of `leading` on the leading edge
