@@ -163,7 +163,7 @@ TEST(PoissonSolver, IsDeterministic) {
   VectorField w;
   random_field(w, g.size(), 3);
   PoissonOptions o;
-  o.planner = FftPlanner::Measure;
+  o.planner = FftPlanner::Estimate;  // deterministic plan choice (Measure: same within a process)
   PoissonSolver a(g, o), b(g, o);
   VectorField ua = make_vector_field(g), ua2 = make_vector_field(g), ub = make_vector_field(g);
   a.velocity(w, ua);
@@ -171,7 +171,7 @@ TEST(PoissonSolver, IsDeterministic) {
   b.velocity(w, ub);
   for (int c = 0; c < 3; ++c) {
     EXPECT_EQ(ua.c[c], ua2.c[c]);  // bit-identical
-    EXPECT_EQ(ua.c[c], ub.c[c]);   // same plans from the in-process wisdom
+    EXPECT_EQ(ua.c[c], ub.c[c]);   // a second solver: same plans, same Green's spectra
   }
 }
 
@@ -191,8 +191,12 @@ TEST(PoissonSolver, BlobConvergesAtTheKernelOrder) {
                                                   {GreenKernel::Hej4, 3.8},
                                                   {GreenKernel::Hej6, 5.5},
                                                   {GreenKernel::Hej8, 7.0}};
-  for (const auto& [kernel, min_order] : cases) {
-    const Study s = convergence_study(StudyField::BumpBlob, kernel, {32, 64, 128});
+  const auto studies = convergence_studies(
+      StudyField::BumpBlob,
+      {GreenKernel::Hej2, GreenKernel::Hej4, GreenKernel::Hej6, GreenKernel::Hej8}, {32, 64, 128});
+  for (std::size_t i = 0; i < studies.size(); ++i) {
+    const auto& [kernel, min_order] = cases[i];
+    const Study& s = studies[i];
     for (const auto& p : s.points)
       std::printf("%s n %d: u max %.3e l2 %.3e, psi l2 %.3e\n", to_string(kernel), p.n, p.u.max_rel,
                   p.u.l2_rel, p.psi.l2_rel);
@@ -208,8 +212,11 @@ TEST(PoissonSolver, BlobConvergesAtTheKernelOrder) {
 TEST(PoissonSolver, PeriodicColumnConvergesAtTheKernelOrder) {
   const std::pair<GreenKernel, double> cases[] = {
       {GreenKernel::Hej2, 1.9}, {GreenKernel::Hej4, 3.8}, {GreenKernel::Hej6, 5.5}};
-  for (const auto& [kernel, min_order] : cases) {
-    const Study s = convergence_study(StudyField::Column, kernel, {32, 64, 128});
+  const auto studies = convergence_studies(
+      StudyField::Column, {GreenKernel::Hej2, GreenKernel::Hej4, GreenKernel::Hej6}, {32, 64, 128});
+  for (std::size_t i = 0; i < studies.size(); ++i) {
+    const auto& [kernel, min_order] = cases[i];
+    const Study& s = studies[i];
     for (const auto& p : s.points)
       std::printf("%s n %d: u max %.3e l2 %.3e\n", to_string(kernel), p.n, p.u.max_rel, p.u.l2_rel);
     EXPECT_GE(s.order_u_l2, min_order) << to_string(kernel);

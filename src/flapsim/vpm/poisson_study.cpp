@@ -36,20 +36,16 @@ const char* to_string(GreenKernel k) {
 }
 
 namespace {
-StudyPoint solve_one(StudyField field, GreenKernel kernel, int n, FftPlanner planner) {
+// Solves the field at resolution n with each kernel (the fields are sampled once).
+std::vector<StudyPoint> solve_at(StudyField field, const std::vector<GreenKernel>& kernels, int n,
+                                 FftPlanner planner) {
   const bool column = field == StudyField::Column || field == StudyField::PerturbedColumn;
   Grid g;
   g.h = 2.0 / n;
   g.n = {n, n, column ? n / 2 : n};
   g.origin = Vec3(-1.0 + 0.5 * g.h, -1.0 + 0.5 * g.h, column ? 0.0 : -1.0 + 0.5 * g.h);
-  PoissonOptions o;
-  o.kernel = kernel;
-  o.planner = planner;
-  if (column) o.bc[2] = Boundary::Periodic;
   VectorField w, uref, psiref;
   VectorField u = make_vector_field(g), psi = make_vector_field(g);
-  StudyPoint pt;
-  pt.n = n;
   if (column) {
     PerturbedColumn c;
     c.Lz = 1.0;
@@ -77,33 +73,54 @@ StudyPoint solve_one(StudyField field, GreenKernel kernel, int n, FftPlanner pla
     sample(
         g, [&](const Vec3& x) { return s.psi(x); }, psiref);
   }
-  PoissonSolver solver(g, o);
-  solver.velocity(w, u);
-  pt.u = field_error(u, uref);
-  if (!column) {
-    solver.streamfunction(w, psi);
-    pt.psi = field_error(psi, psiref);
+  std::vector<StudyPoint> out;
+  for (GreenKernel kernel : kernels) {
+    PoissonOptions o;
+    o.kernel = kernel;
+    o.planner = planner;
+    if (column) o.bc[2] = Boundary::Periodic;
+    PoissonSolver solver(g, o);
+    StudyPoint pt;
+    pt.n = n;
+    solver.velocity(w, u);
+    pt.u = field_error(u, uref);
+    if (!column) {
+      solver.streamfunction(w, psi);
+      pt.psi = field_error(psi, psiref);
+    }
+    out.push_back(pt);
   }
-  return pt;
+  return out;
 }
 }  // namespace
 
-Study convergence_study(StudyField field, GreenKernel kernel, const std::vector<int>& ns,
-                        FftPlanner planner) {
-  FLAPSIM_CHECK(!ns.empty(), "convergence_study: no resolutions");
-  Study s;
-  s.field = field;
-  s.kernel = kernel;
-  for (int n : ns) s.points.push_back(solve_one(field, kernel, n, planner));
-  if (s.points.size() >= 2) {
+std::vector<Study> convergence_studies(StudyField field, const std::vector<GreenKernel>& kernels,
+                                       const std::vector<int>& ns, FftPlanner planner) {
+  FLAPSIM_CHECK(!ns.empty() && !kernels.empty(), "convergence_studies: no resolutions or kernels");
+  std::vector<Study> studies(kernels.size());
+  for (std::size_t i = 0; i < kernels.size(); ++i) {
+    studies[i].field = field;
+    studies[i].kernel = kernels[i];
+  }
+  for (int n : ns) {
+    const auto pts = solve_at(field, kernels, n, planner);
+    for (std::size_t i = 0; i < kernels.size(); ++i) studies[i].points.push_back(pts[i]);
+  }
+  for (Study& s : studies) {
+    if (s.points.size() < 2) continue;
     const StudyPoint& a = s.points[s.points.size() - 2];
     const StudyPoint& b = s.points.back();
-    FLAPSIM_CHECK(b.n == 2 * a.n, "convergence_study: resolutions must double");
+    FLAPSIM_CHECK(b.n == 2 * a.n, "convergence_studies: resolutions must double");
     s.order_u_l2 = std::log2(a.u.l2_rel / b.u.l2_rel);
     s.order_u_max = std::log2(a.u.max_rel / b.u.max_rel);
     if (b.psi.l2_rel > 0.0) s.order_psi_l2 = std::log2(a.psi.l2_rel / b.psi.l2_rel);
   }
-  return s;
+  return studies;
+}
+
+Study convergence_study(StudyField field, GreenKernel kernel, const std::vector<int>& ns,
+                        FftPlanner planner) {
+  return convergence_studies(field, {kernel}, ns, planner).front();
 }
 
 }  // namespace flapsim::vpm

@@ -35,6 +35,11 @@ struct Study {
 Study convergence_study(StudyField field, GreenKernel kernel, const std::vector<int>& ns,
                         FftPlanner planner = FftPlanner::Estimate);
 
+/// The same for several kernels, sampling the fields once per resolution.
+std::vector<Study> convergence_studies(StudyField field, const std::vector<GreenKernel>& kernels,
+                                       const std::vector<int>& ns,
+                                       FftPlanner planner = FftPlanner::Estimate);
+
 const char* to_string(StudyField f);
 const char* to_string(GreenKernel k);
 
