@@ -11,7 +11,7 @@ using namespace flapsim::multibody;
 // Period from successive downward zero crossings of q, located by cubic Hermite interpolation
 // (error O(dt⁴) ~ 1e-12 s at dt = 1e-3 s). RK4 phase error ~ (ω dt)⁴/120 per radian ~ 3e-12.
 // Tolerance 1e-6 relative (the requirement), expected agreement ~1e-10.
-TEST(Analytic, PhysicalPendulumPeriod) {
+TEST(MultibodyAnalytic, PhysicalPendulumPeriod) {
   const double m_ = 2.0, L = 0.5, g = 9.81, theta0 = 1e-3;
   const Mat3 Ic = samples::cylinder_inertia(m_, 0.03, 2 * L, 2);
   ModelBuilder b;
@@ -55,7 +55,7 @@ TEST(Analytic, PhysicalPendulumPeriod) {
 // CoM off the frame origin and at rest: its symmetry axis precesses about the angular momentum
 // H_c at the constant rate |H_c| / It. Measured from the axis' azimuth about H_c over 2 s
 // (RK4 dt = 1e-3 s, ω dt ≈ 1e-2: phase error ~1e-10). Tolerance 1e-6 relative.
-TEST(Analytic, TorqueFreeAxisymmetricPrecessionRate) {
+TEST(MultibodyAnalytic, TorqueFreeAxisymmetricPrecessionRate) {
   const double It = 0.02, Ia = 0.035, mass = 1.3;
   const Vec3 com(0.01, -0.02, 0.03);
   ModelBuilder b;

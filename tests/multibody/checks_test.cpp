@@ -8,7 +8,7 @@ using namespace flapsim;
 using namespace flapsim::multibody;
 
 // RK4: global error O(dt⁴); the energy error must converge at least at that order (−0.3).
-TEST(Checks, EnergyConvergenceOrderOfPassiveTree) {
+TEST(MultibodyChecks, EnergyConvergenceOrderOfPassiveTree) {
   const Model m = samples::passive_tree();
   State s0(m);
   s0.q << 0.8, -0.5, 0.1;
@@ -21,7 +21,7 @@ TEST(Checks, EnergyConvergenceOrderOfPassiveTree) {
 }
 
 // Exact algorithms at the same state: round-off only (1e-9 relative requirement).
-TEST(Checks, InverseOfForwardAndMassMatrix) {
+TEST(MultibodyChecks, InverseOfForwardAndMassMatrix) {
   const auto r = checks::inverse_check(3, 14, 400, 1e-3, 20, 10);
   EXPECT_EQ(r.trajectory_samples, 20);
   EXPECT_LT(r.max_torque_error_rel, 1e-9);
@@ -31,7 +31,7 @@ TEST(Checks, InverseOfForwardAndMassMatrix) {
 }
 
 // Closed forms to 1e-6 (errors expected ~1e-11, see analytic_test.cpp).
-TEST(Checks, ClosedFormCases) {
+TEST(MultibodyChecks, ClosedFormCases) {
   const auto p = checks::pendulum_period(2.0, 1.0, 0.03, 1e-3, 9.81, 1e-3);
   EXPECT_GT(p.period, 0.0);
   EXPECT_LT(std::abs(p.rel_error), 1e-6);

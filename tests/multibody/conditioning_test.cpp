@@ -31,7 +31,7 @@ State arm_state(const samples::TwoArmTree& t, double flap) {
 // Newton (Σ m a_c = m_total g) and Euler about the CoM (dH_c/dt = 0, gravity has no moment
 // there), and inverse dynamics gives zero at the free coordinates and τ at the driven ones.
 // All are identities evaluated to round-off: 1e-10 relative to the sum of the term magnitudes.
-TEST(Conditioning, HybridStaysAccurateAtSingularShoulderAngles) {
+TEST(MultibodyConditioning, HybridStaysAccurateAtSingularShoulderAngles) {
   const auto t = samples::two_arm_tree(false);
   const Model& m = t.model;
   ASSERT_EQ(m.nq, 18);
@@ -75,7 +75,7 @@ TEST(Conditioning, HybridStaysAccurateAtSingularShoulderAngles) {
 // to 90°. LDLT is backward stable, so the equations' residual stays at round-off, and the
 // accelerations agree with the articulated-body algorithm to cond(M)·eps (with a factor 100).
 // At exactly 90° M is singular and the evaluation must refuse (RunError) rather than return noise.
-TEST(Conditioning, AllFreeAccuracyTracksConditionNumber) {
+TEST(MultibodyConditioning, AllFreeAccuracyTracksConditionNumber) {
   const auto t = samples::two_arm_tree(true);
   const Model& m = t.model;
   Data d(m);

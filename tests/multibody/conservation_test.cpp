@@ -37,7 +37,7 @@ double energy_error(const Model& m, double dt, double T) {
 // divides it by ~16 (or more while higher-order terms still weigh). Measured order over
 // dt = 0.01 → 0.005 → 0.0025 s must be >= 4 − 0.3 on both halvings (the errors are far above
 // round-off: the energy is ~10 J).
-TEST(Energy, PassiveTreeConservesEnergyAtRk4Order) {
+TEST(MultibodyEnergy, PassiveTreeConservesEnergyAtRk4Order) {
   const Model m = samples::passive_tree();
   const double e1 = energy_error(m, 0.01, 2.0), e2 = energy_error(m, 0.005, 2.0),
                e3 = energy_error(m, 0.0025, 2.0);
@@ -56,7 +56,7 @@ TEST(Energy, PassiveTreeConservesEnergyAtRk4Order) {
 // and angular momentum about the origin are conserved. The scale for "relative" is the sum of
 // the bodies' momentum magnitudes at t = 0. RK4 at dt = 1e-4 s (ω dt = 2.5e-3) keeps the
 // truncation error of these invariants near 1e-12; 1e-9 relative is the requirement.
-TEST(Momentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
+TEST(MultibodyMomentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
   const auto t = samples::two_arm_tree(false, 0, false);
   const Model& m = t.model;
   Data d(m);
@@ -92,7 +92,7 @@ TEST(Momentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
 
 // The integrator's own order: the state error at T = 1 s against a reference run at dt/16
 // (whose error is 16⁴ ≈ 6.5e4 times smaller) halves by 2⁴ with dt. Order >= 4 − 0.3.
-TEST(Rk4, StateErrorConvergesAtFourthOrder) {
+TEST(MultibodyRk4, StateErrorConvergesAtFourthOrder) {
   const Model m = samples::passive_tree();
   auto run = [&](double dt) {
     Data d(m);

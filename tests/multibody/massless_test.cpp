@@ -12,7 +12,7 @@ using namespace flapsim::multibody;
 // the joint axis): q(t) = q_rest + τ/K (1 − exp(−K t / C)). RK4 with λ dt = (K/C) dt = 0.05 has a
 // per-step amplification error |R(−λdt) − e^{−λdt}| ≈ (λdt)⁵/120 = 2.6e-9, so after the
 // relaxation the accumulated error is below 1e-7·τ/K: tolerance 1e-6·τ/K.
-TEST(Massless, RelaxesExponentiallyUnderConstantTorque) {
+TEST(MultibodyMassless, RelaxesExponentiallyUnderConstantTorque) {
   const double K = 8.0, C = 0.04, q_rest = 0.1, tau = 0.3;
   ModelBuilder b;
   const int f =
@@ -44,7 +44,7 @@ TEST(Massless, RelaxesExponentiallyUnderConstantTorque) {
 // In a tree of massless vanes linked by point springs and loaded by forces and couples, the
 // first-order rate of each flap coordinate is (Σ Jᵀ F − K (q − q_rest)) / C with the point
 // Jacobians of every load on the subtree: an independent evaluation, equal to round-off.
-TEST(Massless, RateIsJacobianTransposeBalance) {
+TEST(MultibodyMassless, RateIsJacobianTransposeBalance) {
   const auto t = samples::two_arm_tree(false, 4);
   const Model& m = t.model;
   ASSERT_EQ(m.nq, 18 + 16);
@@ -85,7 +85,7 @@ TEST(Massless, RateIsJacobianTransposeBalance) {
 // accelerations with massless vanes equal those of the same tree with the flap coordinates
 // Locked at the same angles (the joint spring/damper torque is what the parent feels). Same
 // equations, different code paths: round-off, 1e-10 relative.
-TEST(Massless, ParentFeelsLoadsAsThroughAWeld) {
+TEST(MultibodyMassless, ParentFeelsLoadsAsThroughAWeld) {
   const auto t = samples::two_arm_tree(false, 3);
   const Model& m = t.model;
   ModelBuilder b(m);
@@ -121,7 +121,7 @@ TEST(Massless, ParentFeelsLoadsAsThroughAWeld) {
 // A massless first-order coordinate whose rest value follows half of another coordinate
 // (q_rest,eff = q_rest + gain·q_ref): at equilibrium under no load its rate vanishes exactly
 // when q = q_rest + gain·q_ref.
-TEST(Massless, RestCouplingFollowsReferenceCoordinate) {
+TEST(MultibodyMassless, RestCouplingFollowsReferenceCoordinate) {
   ModelBuilder b;
   const int arm = b.add_frame("arm", -1, JointType::Rz);
   b.set_body(arm, 1.0, Vec3(0.1, 0, 0), Mat3::Identity() * 0.01);

@@ -18,7 +18,7 @@ using namespace flapsim::multibody;
 // M agrees to round-off (1e-12 relative to ‖M‖); q̈ to cond·eps, where the scaled condition
 // number is ~1e4 at these states (|q| <= 1 rad, away from the shoulder singularity) and
 // MuJoCo's factorisation is its own: tolerance 1e-10 relative to ‖q̈‖ (measured ~3e-13).
-TEST(MuJoCo, MassMatrixAndForwardDynamicsAgree) {
+TEST(MultibodyMuJoCo, MassMatrixAndForwardDynamicsAgree) {
   const std::string path = testing::TempDir() + "flapsim_two_arm.xml";
   std::ofstream(path) << samples::two_arm_mjcf();
   char err[1000] = "";

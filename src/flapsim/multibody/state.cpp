@@ -3,7 +3,7 @@
 
 namespace flapsim::multibody {
 
-Data::Data(const Model& m) {
+Data::Data(const Model& m) : ldlt(static_cast<Eigen::Index>(m.free.size())) {
   const std::size_t n = m.frames.size();
   R_I.assign(n, Mat3::Identity());
   for (auto* v : {&p_I, &axis_I, &w_I, &v_I, &dw_I, &a_I, &c_I, &f_I, &n_I, &fext_I, &next_I, &ch})
@@ -21,7 +21,6 @@ Data::Data(const Model& m) {
   Mff = MatX::Zero(nf, nf);
   rhs_f = VecX::Zero(nf);
   scale_f = VecX::Ones(nf);
-  ldlt = Eigen::LDLT<MatX>(nf);
   aba_IA.assign(n, Mat6::Zero());
   for (auto* v : {&aba_pA, &aba_U, &aba_c, &aba_V, &aba_a, &aba_S}) v->assign(n, Vec6::Zero());
   aba_D.assign(n, 0.0);
