@@ -49,8 +49,8 @@ struct PoissonOptions {
   GreenKernel kernel = GreenKernel::Hej6;
   double eps_over_h = 2.0;  // smoothing length eps = eps_over_h * h
   CurlMethod curl = CurlMethod::GreenGradient;
-  FftPlanner planner = FftPlanner::Measure;
-  int threads = 0;  // FFT threads; 0 = omp_get_max_threads()
+  FftPlanner planner = FftPlanner::Estimate;  // bit-identical across runs; Measure: faster
+  int threads = 0;                            // FFT threads; 0 = omp_get_max_threads()
 };
 
 /// Convergence order of a kernel (2, 4, 6, 8).
