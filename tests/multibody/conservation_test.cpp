@@ -52,12 +52,12 @@ TEST(MultibodyEnergy, PassiveTreeConservesEnergyAtRk4Order) {
   EXPECT_LT(e2, 1e-6);  // J
 }
 
-// Free-floating two-arm tree (no gravity, no damping), arms prescribed (4 Hz flapping): linear
-// and angular momentum about the origin are conserved. The scale for "relative" is the sum of
-// the bodies' momentum magnitudes at t = 0. RK4 at dt = 1e-4 s (ω dt = 2.5e-3) keeps the
-// truncation error of these invariants near 1e-12; 1e-9 relative is the requirement.
-TEST(MultibodyMomentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
-  const auto t = samples::two_arm_tree(false, 0, false);
+namespace {
+// Max relative drift of linear and angular momentum (about the origin) of a free-floating
+// two-arm tree over `steps` RK4 steps of dt with the arms prescribed (4 Hz). Scales: Σ m|v_c|
+// and Σ (|c × m v_c| + |I ω|) at t = 0.
+void momentum_drift(const samples::TwoArmTree& t, int steps, double dt, double& dp, double& dh,
+                    double& base_travel) {
   const Model& m = t.model;
   Data d(m);
   Loads L(m);
@@ -65,7 +65,6 @@ TEST(MultibodyMomentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
   const PrescribedMotion motion = samples::arm_motion(t, 0.2, 0.6, 4.0);
   Integrator integ(m);
   integ.evaluate(m, motion, L, s, d);
-  forward_kinematics(m, s.q, s.qd, d);
   const Vec3 P0 = linear_momentum(m, d), H0 = angular_momentum(m, d, Vec3::Zero());
   double p_scale = 0.0, h_scale = 0.0;
   for (std::size_t i = 0; i < m.frames.size(); ++i) {
@@ -75,19 +74,46 @@ TEST(MultibodyMomentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
     p_scale += mass * vc.norm();
     h_scale += (d.c_I[i].cross(mass * vc)).norm() + (d.Ic_I[i] * d.w_I[i]).norm();
   }
-  ASSERT_GT(p_scale, 1e-3);
-  double dp = 0.0, dh = 0.0;
-  for (int k = 0; k < 5000; ++k) {  // 0.5 s = 2 periods
-    integ.step_rk4(m, motion, L, 1e-4, s, d);
+  dp = dh = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    integ.step_rk4(m, motion, L, dt, s, d);
     forward_kinematics(m, s.q, s.qd, d);
     dp = std::max(dp, (linear_momentum(m, d) - P0).norm() / p_scale);
     dh = std::max(dh, (angular_momentum(m, d, Vec3::Zero()) - H0).norm() / h_scale);
   }
-  EXPECT_LT(dp, 1e-9);
+  base_travel = s.q.head<6>().norm();
+}
+}  // namespace
+
+// Free-floating two-arm tree (no gravity, no damping), arms prescribed (4 Hz flapping): linear
+// and angular momentum about the origin are conserved over 2 periods. RK4 at dt = 1e-4 s
+// (ω dt = 2.5e-3) keeps the truncation error of these invariants near 1e-12; 1e-9 relative is
+// the requirement.
+TEST(MultibodyMomentum, FreeFloatingTreeWithPrescribedJointsConservesMomentum) {
+  const auto t = samples::two_arm_tree(false, 0, false);
+  double dp, dh, travel;
+  momentum_drift(t, 5000, 1e-4, dp, dh, travel);
   RecordProperty("dP_rel", samples::sci(dp));
   RecordProperty("dH_rel", samples::sci(dh));
+  EXPECT_LT(dp, 1e-9);
   EXPECT_LT(dh, 1e-9);
-  EXPECT_GT((s.q.head<6>()).norm(), 1e-3);  // the base did move
+  EXPECT_GT(travel, 1e-3);  // the base did move
+}
+
+// Same with 2x3 massless spring/damper vanes linked by point springs, one of them across the two
+// arms: vane springs, dampers and point springs are internal forces and the vanes carry no
+// momentum, so the massive bodies' momentum is still conserved (same tolerance). With the arms
+// prescribed, the base motion is then the same as without vanes; a spring force transmitted to
+// only one end, or not along the line joining its points, would show as a drift.
+TEST(MultibodyMomentum, ConservedWithMasslessVanesAndPointSprings) {
+  const auto t = samples::two_arm_tree(false, 3, false);
+  double dp, dh, travel;
+  momentum_drift(t, 5000, 1e-4, dp, dh, travel);
+  RecordProperty("dP_rel", samples::sci(dp));
+  RecordProperty("dH_rel", samples::sci(dh));
+  EXPECT_LT(dp, 1e-9);
+  EXPECT_LT(dh, 1e-9);
+  EXPECT_GT(travel, 1e-3);
 }
 
 // The integrator's own order: the state error at T = 1 s against a reference run at dt/16
