@@ -3,6 +3,7 @@
 #   make test   install, build Release, run the test suite (unit + fast validation; not `long`)
 # Others: make bench | make test-long | make sanitize | make format | make clean
 JOBS ?= $(shell nproc)
+MAKEFLAGS += --no-print-directory
 FLAPSIM := build/release/flapsim
 
 .PHONY: all deps build run test test-long sanitize bench format clean
