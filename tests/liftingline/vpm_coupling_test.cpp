@@ -69,7 +69,7 @@ TEST(VpmCoupling, EarlyLiftMatchesPrescribedWake) {
   // Same line, same shed vorticity, two wake models that differ in their regularisation (the
   // VPM's M4' interpolation + Hejlesen kernel vs the algebraic particle kernel, both ~2h, at a
   // coarse h = b/16) and in the VPM wake's transport by its own downwash: measured 3.7 %; 5 %
-  // fails for any error in the glue (a sign, a missing bound or shed part gives > 10 %).
+  // leaves room, while losing the shed wake (or its sign) changes C_L by tens of per cent.
   EXPECT_LT(worst, 0.05);
   std::printf("max |CL_vpm / CL_prescribed - 1| over the first span: %.4f\n", worst);
 }
