@@ -9,12 +9,13 @@
 //     static. The generalised force on q_m is the virtual work of every applied force on the
 //     subtree beyond joint m (Jacobian transpose, accumulated by the backward Newton–Euler
 //     pass; springs between two frames of that subtree cancel), Q_m,other. The joint's own
-//     balance is C q̇_m = Q_m,other − K (q_m − q_rest,eff): q̇_m follows from positions only.
+//     balance is C q̇_m = Q_m,other − K (q_m − q_rest,eff): q̇_m follows from positions and
+//     loads only (the dampers of joints further out are internal to the subtree).
 //  2. The massless subtree transmits to its parent exactly the applied forces it carries (its
 //     joint reaction balances them), so the rigid coordinates see those forces through the
 //     same backward pass — the parent "feels" the spring/damper torque of joint m.
 //  3. Rigid coordinates split into free f and driven d (prescribed and locked):
-//        M_ff q̈_f = Q_f − h_f − M_fd q̈_d            (LDLT on the nf x nf block only)
+//        M_ff q̈_f = Q_f − h_f − M_fd q̈_d    (LDLT of the nf x nf block, scaled by diag(M_ff)^-½)
 //        τ_d      = M_df q̈_f + M_dd q̈_d + h_d − Q_d  (the forces that impose q̈_d)
 //     The bias b = M_:,d q̈_d + h − Q is one RNEA pass with q̈_f = 0; M by CRBA. Solving on the
 //     free block alone keeps the evaluation well-conditioned when the driven joints reach a
