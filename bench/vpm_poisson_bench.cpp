@@ -1,8 +1,9 @@
 // Wall time of one Poisson solve (src/flapsim/vpm/poisson.hpp) on n^3 nodes, fully unbounded
 // (the domain is doubled to (2n)^3), on 1 and 2 threads: the 3-component velocity (the solve
 // the VPM step uses), the 3-component stream function and the scalar solve. Counters: ns per
-// grid point, peak resident memory of the process (getrusage), and the relative L2/max velocity
-// errors on the compact C-infinity bump of poisson_reference.hpp (the accuracy of that run).
+// grid point, process CPU time per solve (all threads), peak resident memory of the process
+// (getrusage), and the relative L2/max velocity errors on the compact C-infinity bump of
+// poisson_reference.hpp (the accuracy of that run).
 //
 //   ./vpm_poisson_bench --benchmark_filter=Velocity   (docs/performance/vpm_poisson.md)
 #include <benchmark/benchmark.h>
@@ -15,6 +16,13 @@ namespace {
 
 using namespace flapsim;
 using namespace flapsim::vpm;
+
+double process_cpu_s() {  // user + system time of all threads of the process
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
 
 double peak_rss_mib() {
   rusage ru{};
@@ -46,6 +54,7 @@ void run(benchmark::State& state, What what, GreenKernel kernel, CurlMethod curl
   sample(
       g, [&](const Vec3& x) { return blob.omega(x); }, w);
   ScalarField f{w.c[0]}, phi = make_scalar_field(g);
+  const double cpu0 = process_cpu_s();
   for (auto _ : state) {
     switch (what) {
       case What::Velocity:
@@ -60,6 +69,9 @@ void run(benchmark::State& state, What what, GreenKernel kernel, CurlMethod curl
     }
     benchmark::ClobberMemory();
   }
+  state.counters["process_cpu_ms"] =
+      1e3 * (process_cpu_s() - cpu0) /
+      double(std::max<benchmark::IterationCount>(1, state.iterations()));
   const double points = double(g.size());
   state.counters["ns_per_point"] = benchmark::Counter(
       points * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
