@@ -196,6 +196,12 @@ void run_gait(const Params& p, scenario::RunContext& ctx) {
   spec.anatomy = anatomy_from(p);
   spec.feathers = p.boolean("feathers.enabled");
   spec.gravity_I = Vec3(0, 0, p.real("gravity"));
+  const auto& free = p.integers("body.free");
+  const auto& pose = p.reals("body.pose");
+  for (int k = 0; k < 6; ++k) {
+    spec.body_role[k] = free[k] ? mb::Role::Free : mb::Role::Locked;
+    spec.body_lock[k] = k < 3 ? pose[k] : pose[k] * kDegToRad;
+  }
   const fb::Bird b = fb::build_bird(spec);
   const mb::Model& m = b.model;
   const fb::Gait gait(gait_from(p), relations_from(p), p.real("gait.blend_time"));
@@ -209,6 +215,7 @@ void run_gait(const Params& p, scenario::RunContext& ctx) {
   const long nsteps = static_cast<long>(periods) * spp;
 
   mb::State s(m);
+  for (int k = 0; k < 6; ++k) s.q[b.body_coord[k]] = spec.body_lock[k];  // free ones start there
   VecX qdd = VecX::Zero(m.nq);
   motion(0.0, s.q, s.qd, qdd);
   const double settle = fb::settle_feathers(b, s);
@@ -224,6 +231,7 @@ void run_gait(const Params& p, scenario::RunContext& ctx) {
   for (const char* n : {"P_W", "P_right_W", "Pbar_W", "P_diss_W", "E_kin_J"}) cols.push_back(n);
   for (const char* pt : {"tip", "wrist"})
     for (const char* ax : {"x", "y", "z"}) cols.push_back(std::string(pt) + "_" + ax + "_m");
+  for (const char* n : {"body_x_m", "body_z_m", "body_pitch_deg"}) cols.push_back(n);
   io::CsvWriter& csv = ctx.out.timeseries(cols);
 
   fb::PeriodAverage Pbar(T), Pdiss_bar(T);
@@ -254,6 +262,8 @@ void run_gait(const Params& p, scenario::RunContext& ctx) {
     for (int j = 0; j < fb::kWingJoints; ++j) row.push_back(d.tau[b.wing[0].coord[j]]);
     row.insert(row.end(), {P, P_right, Pbar.full() ? Pbar.mean() : NAN, P_diss, Ek});
     row.insert(row.end(), {tip.x(), tip.y(), tip.z(), wr.x(), wr.y(), wr.z()});
+    row.insert(row.end(), {s.q[b.body_coord[fb::kBodyX]], s.q[b.body_coord[fb::kBodyZ]],
+                           s.q[b.body_coord[fb::kBodyPitch]] * kRadToDeg});
     csv.row(row);
     if (!std::isfinite(P)) throw RunError(i, "joint power", "non-finite joint torque");
     const bool last_period = i >= nsteps - spp;
@@ -329,6 +339,10 @@ FLAPSIM_REGISTER_KIND(ibis_gait, [] {
   gait_keys(k.schema);
   k.schema.real("gravity", 0.0, {}, "m/s2",
                 "gravity along +Z (0: inertial torques and power only)");
+  k.schema.integers("body.free", std::vector<std::int64_t>(6, 0), 6, {0, 1},
+                    "per body coordinate x, y, z, yaw, pitch, roll: 1 free, 0 locked");
+  k.schema.reals("body.pose", std::vector<double>(6, 0.0), 6, {}, "m, deg",
+                 "body x, y, z (m) and yaw, pitch, roll (deg): lock or start values");
   k.schema.integer("time.periods", 2, {1, 1000}, "flapping periods (the last one is reported)");
   k.schema.integer("time.steps_per_period", 400, {20, 1000000}, "RK4 steps per period");
   k.schema.integer("output.vtk_every", 10, {0, 1000000}, "steps between VTK frames (0: none)");
