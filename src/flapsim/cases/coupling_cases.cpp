@@ -1,0 +1,518 @@
+// Scenario kind `ibis-fixed` (issue 6): the Northern Bald Ibis flapping in the VPM flow with its
+// body held fixed (paper section 2.3, 4.2, 5.1; docs/coupling.md). The coupled loop is
+// coupling/step.hpp; this file turns the scenario keys into CouplingOptions, sizes the domain
+// (the bird plus wake.periods of wake and an outflow zone downstream), writes the outputs and,
+// as a validation case, checks the acceptance of issue 6 (docs/validation/coupling.md):
+//   periodicity  the last two period-averaged (F_X, F_Z) differ by < tolerance.periodic x |F|;
+//   lift peak    max lift (-F_Z) of the last period within +-tolerance.peak_phase of
+//                mid-downstroke (t/T = 0 mod 1: the gait's phase origin);
+//   thrust       the mean F_X over the downstroke (t/T in [-1/4, 1/4] mod 1) is > 0;
+//   resolution   (validation.refined_run) the run again at h / refine_factor: last-period
+//                (F_X, F_Z) differ by < tolerance.resolution x |F|.
+// Sign conventions: frame I, Z down: lift = -F_Z, thrust = +F_X. M_Y about the body's CoG
+// (nose up positive).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/coupling/step.hpp"
+#include "flapsim/io/output.hpp"
+#include "flapsim/liftingline/line.hpp"
+#include "flapsim/multibody/kinematics.hpp"
+#include "flapsim/polar/tabulated.hpp"
+#include "flapsim/scenario/kind.hpp"
+#include "flapsim/vpm/solver.hpp"
+
+namespace flapsim::cases {
+namespace {
+
+namespace fb = flapsim::bird;
+namespace cp = flapsim::coupling;
+namespace fs = std::filesystem;
+using scenario::Params;
+using scenario::Schema;
+
+std::string source_path(const std::string& p) {
+  const fs::path src = fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
+  if (fs::exists(src / p)) return (src / p).string();
+  return p;
+}
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+void keys(Schema& s) {
+  s.real("flow.speed", 15.0, Schema::positive(), "m/s", "flight speed U0 (section 3)");
+  s.real("flow.density", 1.225, Schema::positive(), "kg/m3", "air density");
+  s.real("flow.viscosity", 1.48e-5, Schema::positive(), "m2/s", "kinematic viscosity");
+  s.real("gait.q0_sY", 5.0, {-90, 90}, "deg", "mean shoulder pitch (figure 6)");
+  s.real("gait.A_sY", 2.0, {-90, 90}, "deg", "shoulder pitch amplitude");
+  s.real("gait.A_sX", 60.0, {0, 89}, "deg", "flapping amplitude");
+  s.real("gait.q0_sZ", 30.0, {-90, 90}, "deg", "mean shoulder sweep");
+  s.real("gait.f", 4.0, Schema::positive(), "Hz", "flapping frequency");
+  s.real("gravity", 9.81, {}, "m/s2", "gravity along +Z");
+  s.real("body.cd", 0.291, Schema::positive(), "", "body drag coefficient C_D,body (eq. 5)");
+  s.real("body.frontal_area", 9.19e-3, Schema::positive(), "m2", "S_b (eq. 5)");
+  for (const char* c : {"x", "y", "z", "yaw", "pitch", "roll"})
+    s.boolean(std::string("body.free_") + c, false,
+              std::string("free the body coordinate ") + c + " (default locked)");
+  s.string("polar.files",
+           std::string("data/airfoils/as6092_Re100k_N9.pol,data/airfoils/as6092_Re140k_N9.pol,"
+                       "data/airfoils/as6092_Re180k_N9.pol,data/airfoils/as6092_Re250k_N9.pol"),
+           {}, "AS6092 XFOIL polars (comma-separated, relative to the repository)");
+  s.real("resolution.h", 0.045, Schema::positive(), "m", "VPM grid spacing");
+  s.real("resolution.cfl", 1.0, {0.1, 8}, "", "U0 dt / h (dt rounded to divide the period)");
+  s.integer("resolution.line_points", 20, {5, 400}, "lifting-line points per wing");
+  s.real("resolution.core_over_h", 2.0, {0.5, 8}, "", "line Biot-Savart core / h");
+  s.real("resolution.mb_dt_max", 6.25e-4, Schema::positive(), "s",
+         "largest multibody RK4 substep (ibis-gait uses T/400)");
+  s.real("domain.front", 0.3, Schema::positive(), "m", "grid ahead of the body");
+  s.real("domain.half_width", 0.95, Schema::positive(), "m", "grid half width (Y)");
+  s.real("domain.half_height", 0.8, Schema::positive(), "m", "grid half height (Z)");
+  s.real("wake.periods", 1.0, Schema::positive(), "", "wake kept behind the bird, periods");
+  s.real("wake.outflow_length", 0.5, Schema::positive(), "m", "outflow zone at the back");
+  s.integer("time.periods", 5, {1, 1000}, "flapping periods N");
+  s.integer("output.vtk_every", 4, {0, 1000000}, "steps between line/skeleton VTK (0: none)");
+  s.integer("output.field_every", 21, {0, 1000000}, "steps between wake .vti (0: none)");
+  s.integer("output.snapshots", 8, {1, 100}, "wing snapshots over the last period");
+  s.boolean("validation.refined_run", true, "also run at h / refine_factor (resolution check)");
+  s.real("validation.refine_factor", 1.5, {1.01, 4}, "", "h ratio of the refined run");
+  s.real("tolerance.periodic", 0.02, Schema::positive(), "",
+         "last two periods' mean forces differ by < this x |F|");
+  s.real("tolerance.resolution", 0.05, Schema::positive(), "",
+         "the two resolutions' mean forces differ by < this x |F|");
+  s.real("tolerance.peak_phase", 0.125, Schema::positive(), "",
+         "|t/T of max lift - mid-downstroke| < this");
+}
+
+cp::CouplingOptions options_from(const Params& p, double h) {
+  cp::CouplingOptions o;
+  o.bird.feathers = true;
+  o.bird.gravity_I = Vec3(0, 0, p.real("gravity"));
+  const char* names[] = {"x", "y", "z", "yaw", "pitch", "roll"};
+  for (int i = 0; i < 6; ++i)
+    if (p.boolean(std::string("body.free_") + names[i]))
+      o.bird.body_role[i] = multibody::Role::Free;
+  o.gait = {p.real("gait.q0_sY") * kDegToRad, p.real("gait.A_sY") * kDegToRad,
+            p.real("gait.A_sX") * kDegToRad, p.real("gait.q0_sZ") * kDegToRad, p.real("gait.f")};
+  o.U0 = p.real("flow.speed");
+  o.rho = p.real("flow.density");
+  o.nu = p.real("flow.viscosity");
+  const double T = 1.0 / o.gait.f;
+  const long spp = std::lround(std::ceil(T * o.U0 / (p.real("resolution.cfl") * h) - 1e-9));
+  o.dt = T / spp;
+  o.mb_substeps = static_cast<int>(std::ceil(o.dt / p.real("resolution.mb_dt_max") - 1e-9));
+  o.line_points = static_cast<int>(p.integer("resolution.line_points"));
+  o.drag = {p.real("body.cd"), p.real("body.frontal_area")};
+  std::vector<std::string> files;
+  for (const auto& f : split_commas(p.string("polar.files"))) files.push_back(source_path(f));
+  if (files.empty()) throw InputError(p.where("polar.files"), "no polar files listed");
+  o.polar = std::make_shared<polar::TabulatedPolar>(polar::load_tabulated_polar(files));
+  const double core = p.real("resolution.core_over_h");
+  o.line.spacing = h;
+  o.line.delta = core * h;
+  o.line.particle_volume = h * h * h;
+  // Grid: body at the origin; wake.periods of wake + the outflow zone behind.
+  const double back = p.real("wake.periods") * o.U0 * T + p.real("wake.outflow_length") + 0.3;
+  const double front = p.real("domain.front"), wy = p.real("domain.half_width"),
+               wz = p.real("domain.half_height");
+  o.vpm.grid.h = h;
+  o.vpm.grid.origin = Vec3(-back, -wy, -wz);
+  o.vpm.grid.n = {static_cast<int>(std::ceil((back + front) / h)) + 1,
+                  static_cast<int>(std::ceil(2 * wy / h)) + 1,
+                  static_cast<int>(std::ceil(2 * wz / h)) + 1};
+  o.vpm.eps_over_h = core;
+  o.vpm.outflow.enabled = true;
+  o.vpm.outflow.length = p.real("wake.outflow_length");
+  o.vpm.outflow.rate = 4 * o.U0 / p.real("wake.outflow_length");
+  return o;
+}
+
+// ---- VTK --------------------------------------------------------------------------------------
+io::PolyData lines_poly(const cp::CoupledBird& c) {
+  io::PolyData p;
+  io::DataArray g{"gamma_m2_s", 1, {}}, a{"alpha_deg", 1, {}}, cl{"CL", 1, {}},
+      ch{"chord_m", 1, {}}, f{"force_N", 3, {}}, cd{"chord_dir", 3, {}};
+  for (const auto& L : c.lines()) {
+    std::vector<std::int64_t> idx;
+    for (std::size_t k = 0; k < L.geometry.size(); ++k) {
+      const auto& q = L.geometry[k];
+      const auto& r = L.result.points[k];
+      idx.push_back(static_cast<std::int64_t>(p.points.size()));
+      p.points.push_back({q.x.x(), q.x.y(), q.x.z()});
+      g.values.push_back(r.gamma);
+      a.values.push_back(r.alpha * kRadToDeg);
+      cl.values.push_back(r.cl);
+      ch.values.push_back(q.chord);
+      f.values.insert(f.values.end(), {r.force.x(), r.force.y(), r.force.z()});
+      cd.values.insert(cd.values.end(), {q.e_chord.x(), q.e_chord.y(), q.e_chord.z()});
+    }
+    p.lines.push_back(idx);
+  }
+  p.point_data = {g, a, cl, ch, f, cd};
+  return p;
+}
+
+io::PolyData bird_poly(const cp::CoupledBird& c, bool feathers) {
+  const fb::Bird& b = c.bird();
+  const multibody::Data& d = c.data_at_lines();
+  io::PolyData poly;
+  auto add = [&](const Vec3& x) {
+    poly.points.push_back({x.x(), x.y(), x.z()});
+    return static_cast<std::int64_t>(poly.points.size() - 1);
+  };
+  if (!feathers) {
+    const std::int64_t o = add(d.p_I[b.body]);
+    for (int s = 0; s < 2; ++s)
+      poly.lines.push_back({o, add(fb::shoulder_position(b, d, s)),
+                            add(fb::elbow_position(b, d, s)), add(fb::wrist_position(b, d, s)),
+                            add(fb::hand_tip_position(b, d, s))});
+    return poly;
+  }
+  for (int s = 0; s < 2; ++s)
+    for (int k = 0; k < fb::kFeathers; ++k)
+      poly.lines.push_back({add(fb::feather_root(b, d, s, k)), add(fb::feather_tip(b, d, s, k))});
+  return poly;
+}
+
+io::ImageData wake_image(vpm::VpmSolver& s) {
+  const vpm::Grid& g = s.grid();
+  io::ImageData img;
+  for (int a = 0; a < 3; ++a) {
+    img.origin[a] = g.origin[a];
+    img.spacing[a] = g.h;
+    img.points[a] = g.n[a];
+  }
+  const std::size_t N = g.size();
+  io::DataArray w{"vorticity", 3, std::vector<double>(3 * N)},
+      wm{"vorticity_magnitude", 1, std::vector<double>(N)};
+  const vpm::VectorField& om = s.vorticity();
+  for (std::size_t i = 0; i < N; ++i) {
+    double m2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      w.values[3 * i + c] = om.c[c][i];
+      m2 += om.c[c][i] * om.c[c][i];
+    }
+    wm.values[i] = std::sqrt(m2);
+  }
+  img.point_data = {w, wm};
+  return img;
+}
+
+nlohmann::json pt(const Vec3& x) { return {x.x(), x.y(), x.z()}; }
+
+nlohmann::json snapshot(const cp::CoupledBird& c, double T) {
+  const fb::Bird& b = c.bird();
+  const multibody::Data& d = c.data_at_lines();
+  nlohmann::json s;
+  s["t_over_T"] = c.lines().empty() ? 0.0 : 0.0;
+  s["bones"] = {pt(fb::shoulder_position(b, d, 0)), pt(fb::elbow_position(b, d, 0)),
+                pt(fb::wrist_position(b, d, 0)), pt(fb::hand_tip_position(b, d, 0))};
+  nlohmann::json fr = nlohmann::json::array(), ft = nlohmann::json::array();
+  for (int k = 0; k < fb::kFeathers; ++k) {
+    fr.push_back(pt(fb::feather_root(b, d, 0, k)));
+    ft.push_back(pt(fb::feather_tip(b, d, 0, k)));
+  }
+  s["feather_roots"] = fr;
+  s["feather_tips"] = ft;
+  nlohmann::json lp = nlohmann::json::array(), le = nlohmann::json::array(),
+                 te = nlohmann::json::array(), gam = nlohmann::json::array();
+  const auto& L = c.extracted()[0];
+  for (std::size_t k = 0; k < L.points.size(); ++k) {
+    lp.push_back(pt(L.points[k].position));
+    le.push_back(pt(L.points[k].leading));
+    te.push_back(pt(L.points[k].trailing));
+    gam.push_back(c.lines()[0].result.points[k].gamma);
+  }
+  s["line"] = lp;
+  s["section_leading"] = le;
+  s["section_trailing"] = te;
+  s["gamma_m2_s"] = gam;
+  (void)T;
+  return s;
+}
+
+// ---- one run ----------------------------------------------------------------------------------
+struct PeriodMean {
+  double FX = 0, FZ = 0, MY = 0, P = 0;
+};
+
+struct RunOutcome {
+  std::vector<PeriodMean> periods;
+  std::vector<double> t_over_T, FX, FZ;  // last period
+  double S = 0, cbar = 0, span = 0;
+  cp::StageTimes times;
+  double wall = 0;
+  long steps = 0, spp = 0;
+  std::size_t grid_nodes = 0, particles = 0;
+  bool converged = true;
+  long polar_extended = 0, cfl_violations = 0;
+  double drag_body = 0;
+  cp::Status status = cp::Status::ok;
+  std::string status_detail;
+  int mb_substeps = 0;
+  long fallbacks = 0, attempts = 0;
+};
+
+RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool write,
+                    const std::string& label) {
+  const auto w0 = std::chrono::steady_clock::now();
+  const cp::CouplingOptions o = options_from(p, h);
+  cp::CoupledBird bird(o);
+  const double T = 1.0 / o.gait.f;
+  const long spp = std::lround(T / o.dt);
+  const int periods = static_cast<int>(p.integer("time.periods"));
+  const long nsteps = spp * periods;
+  const int vtk_every = static_cast<int>(p.integer("output.vtk_every"));
+  const int field_every = static_cast<int>(p.integer("output.field_every"));
+  const long snap_every = std::max<long>(1, spp / p.integer("output.snapshots"));
+  RunOutcome out;
+  out.spp = spp;
+  out.mb_substeps = o.mb_substeps;
+  out.grid_nodes = bird.flow().grid().size();
+  io::CsvWriter* csv = nullptr;
+  if (write) {
+    std::vector<std::string> cols{"t_s",       "t_over_T",  "FX_N",       "FY_N",
+                                  "FZ_N",      "MY_cog_Nm", "FX_right_N", "FZ_right_N",
+                                  "FX_left_N", "FZ_left_N", "drag_body_N"};
+    for (const char* sd : {"right", "left"})
+      for (int j = 0; j < fb::kWingJoints; ++j)
+        cols.push_back(std::string("tau_") + sd + "_" + fb::wing_joint_name(j) + "_Nm");
+    for (const char* n :
+         {"P_right_W", "P_left_W", "P_W", "newton_iterations", "converged", "extraction_iterations",
+          "extraction_attempts", "extraction_fallbacks", "particles", "lcfl"})
+      cols.push_back(n);
+    csv = &ctx.out.timeseries(cols);
+  }
+  nlohmann::json snaps = nlohmann::json::array();
+  ctx.progress.start(label, nsteps);
+  PeriodMean acc;
+  for (long i = 0; i < nsteps; ++i) {
+    const cp::StepReport r = bird.step();
+    if (r.status != cp::Status::ok) {
+      out.status = r.status;
+      out.status_detail = r.status_detail;
+      break;
+    }
+    const double tT = r.t / T;
+    if (i == 0) {  // t = 0: mid-downstroke; S, c-bar of both wings
+      for (const auto& L : bird.lines()) {
+        const auto w = liftingline::span_weights(L.geometry);
+        for (std::size_t k = 0; k < w.size(); ++k) out.S += L.geometry[k].chord * w[k];
+        out.span += liftingline::line_length(L.geometry);
+      }
+      out.cbar = out.S / out.span;
+      out.drag_body = r.drag_body.norm();
+    }
+    out.converged = out.converged && r.converged;
+    out.fallbacks += r.extraction_fallbacks;
+    out.attempts += r.extraction_attempts;
+    out.polar_extended += r.polar_extended;
+    acc.FX += r.force_line.x() / spp;
+    acc.FZ += r.force_line.z() / spp;
+    acc.MY += r.moment_cog.y() / spp;
+    acc.P += r.power / spp;
+    if ((i + 1) % spp == 0) {
+      out.periods.push_back(acc);
+      acc = {};
+    }
+    const bool last = i >= nsteps - spp;
+    if (last) {
+      out.t_over_T.push_back(tT);
+      out.FX.push_back(r.force_line.x());
+      out.FZ.push_back(r.force_line.z());
+    }
+    const vpm::Diagnostics& dg = bird.flow().diagnostics();
+    if (csv) {
+      std::vector<double> row{r.t,
+                              tT,
+                              r.force_line.x(),
+                              r.force_line.y(),
+                              r.force_line.z(),
+                              r.moment_cog.y(),
+                              r.force_wing[0].x(),
+                              r.force_wing[0].z(),
+                              r.force_wing[1].x(),
+                              r.force_wing[1].z(),
+                              r.drag_body.norm()};
+      for (int sd = 0; sd < 2; ++sd)
+        for (int j = 0; j < fb::kWingJoints; ++j) row.push_back(r.tau[sd][j]);
+      row.insert(row.end(), {r.power_wing[0], r.power_wing[1], r.power, double(r.newton_iterations),
+                             r.converged ? 1.0 : 0.0, double(r.extraction_iterations),
+                             double(r.extraction_attempts), double(r.extraction_fallbacks),
+                             double(r.particles), dg.lcfl});
+      csv->row(row);
+      if (vtk_every > 0 && i % vtk_every == 0) {
+        ctx.out.poly("lines", i, r.t, lines_poly(bird));
+        ctx.out.poly("skeleton", i, r.t, bird_poly(bird, false));
+        ctx.out.poly("feathers", i, r.t, bird_poly(bird, true));
+      }
+      if (field_every > 0 && (i + 1) % field_every == 0)
+        ctx.out.field("wake", i + 1, r.t + o.dt, wake_image(bird.flow()));
+      if (last && (i - (nsteps - spp)) % snap_every == 0) {
+        nlohmann::json s = snapshot(bird, T);
+        s["t_over_T"] = tT;
+        snaps.push_back(s);
+      }
+    }
+    ctx.progress.update(i + 1, r.t + o.dt);
+    out.steps = i + 1;
+  }
+  ctx.progress.finish();
+  out.times = bird.times();
+  out.particles = bird.flow().particles().size();
+  out.cfl_violations = bird.flow().cfl_violations();
+  out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  if (write) {
+    nlohmann::json j;
+    j["frame"] = "I (X forward, Y right wing, Z down), m; right wing";
+    j["snapshots"] = snaps;
+    std::ofstream f(ctx.out.path("wing_snapshots.json"));
+    f << j.dump(1);
+    if (!f) throw RunError(-1, "I/O", "cannot write wing_snapshots.json");
+  }
+  return out;
+}
+
+double rel_diff(const PeriodMean& a, const PeriodMean& b) {
+  const double scale = std::hypot(b.FX, b.FZ);
+  return std::hypot(a.FX - b.FX, a.FZ - b.FZ) / scale;
+}
+
+nlohmann::json times_json(const RunOutcome& o) {
+  const cp::StageTimes& t = o.times;
+  const double tot = t.total();
+  const double per = o.periods.empty() ? 0.0 : o.wall / (double(o.steps) / double(o.spp));
+  return {{"wall_s", o.wall},
+          {"wall_per_period_s", per},
+          {"share_flow_vpm_step", t.vpm_step / tot},
+          {"share_flow_sample", t.flow_sample / tot},
+          {"share_lifting_line_solve", t.circulation / tot},
+          {"share_wing_contour_and_line_extraction", t.lines / tot},
+          {"share_multibody", (t.multibody_step + t.gait_multibody + t.feathers) / tot}};
+}
+
+void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
+  const double h = p.real("resolution.h");
+  const RunOutcome a = run_once(p, ctx, h, true, "ibis-fixed h");
+  const double U0 = p.real("flow.speed"), rho = p.real("flow.density");
+  const double q = 0.5 * rho * U0 * U0;
+  auto& H = ctx.result.headline;
+  auto& M = ctx.result.metrics;
+  const double weight = fb::AnatomySpec::ibis().body_mass * p.real("gravity");
+  H["status"] = a.status == cp::Status::ok        ? "ok"
+                : a.status == cp::Status::tumbled ? "tumbled"
+                                                  : "left_domain";
+  if (a.status != cp::Status::ok) H["status_detail"] = a.status_detail;
+  H["S_both_wings_mid_downstroke_m2"] = a.S;
+  H["cbar_m"] = a.cbar;
+  H["steps_per_period"] = a.spp;
+  H["grid_nodes"] = a.grid_nodes;
+  nlohmann::json per = nlohmann::json::array();
+  for (const auto& m : a.periods)
+    per.push_back({{"FX_N", m.FX}, {"FZ_N", m.FZ}, {"MY_Nm", m.MY}, {"P_W", m.P}});
+  M["period_means"] = per;
+  M["times"] = times_json(a);
+  M["all_newton_converged"] = a.converged;
+  M["polar_extended_points"] = a.polar_extended;
+  M["vpm_cfl_violations"] = a.cfl_violations;
+  M["mb_substeps"] = a.mb_substeps;
+  H["extraction_fallback_wing_steps"] = a.fallbacks;
+  M["extraction_attempts_per_wing_step"] = double(a.attempts) / std::max(1L, 2 * a.steps);
+  bool ok = a.status == cp::Status::ok && a.periods.size() >= 2;
+  if (a.periods.empty()) {
+    ctx.result.passed = false;
+    return;
+  }
+  const PeriodMean& L = a.periods.back();
+  H["FX_mean_N"] = L.FX;
+  H["FZ_mean_N"] = L.FZ;
+  H["lift_mean_N"] = -L.FZ;
+  H["weight_N"] = weight;
+  H["MY_cog_mean_Nm"] = L.MY;
+  H["body_drag_N"] = a.drag_body;
+  H["thrust_minus_body_drag_N"] = L.FX - a.drag_body;
+  H["CZ"] = L.FZ / (q * a.S);
+  H["CX"] = L.FX / (q * a.S);
+  H["CM"] = L.MY / (q * a.S * a.cbar);
+  H["P_mean_W"] = L.P;
+  H["wall_per_period_s"] = M["times"]["wall_per_period_s"];
+  // Acceptance (validation).
+  double periodic = 1e300;
+  if (a.periods.size() >= 2) periodic = rel_diff(a.periods.back(), a.periods[a.periods.size() - 2]);
+  M["periodicity_rel"] = periodic;
+  ok = ok && a.periods.size() >= 5 && periodic < p.real("tolerance.periodic");
+  // Lift peak phase and downstroke thrust over the last period.
+  std::size_t imax = 0;
+  double fx_down = 0;
+  int n_down = 0;
+  for (std::size_t i = 0; i < a.FZ.size(); ++i) {
+    if (-a.FZ[i] > -a.FZ[imax]) imax = i;
+    double ph = a.t_over_T[i] - std::floor(a.t_over_T[i]);  // [0, 1)
+    if (ph >= 0.5) ph -= 1.0;                               // [-0.5, 0.5): 0 = mid-downstroke
+    if (std::abs(ph) <= 0.25) fx_down += a.FX[i], ++n_down;
+  }
+  double ph_peak = a.FZ.empty() ? 1.0 : a.t_over_T[imax] - std::floor(a.t_over_T[imax]);
+  if (ph_peak >= 0.5) ph_peak -= 1.0;
+  M["lift_peak_phase_t_over_T"] = ph_peak;
+  M["FX_mean_downstroke_N"] = n_down ? fx_down / n_down : 0.0;
+  ok = ok && std::abs(ph_peak) < p.real("tolerance.peak_phase") && n_down && fx_down > 0;
+  if (p.boolean("validation.refined_run") && a.status == cp::Status::ok) {
+    const double f = p.real("validation.refine_factor");
+    const RunOutcome b = run_once(p, ctx, h / f, false, "ibis-fixed h/" + std::to_string(f));
+    M["refined"] = {{"h_m", h / f}, {"times", times_json(b)}};
+    if (!b.periods.empty()) {
+      const PeriodMean& B = b.periods.back();
+      M["refined"]["FX_mean_N"] = B.FX;
+      M["refined"]["FZ_mean_N"] = B.FZ;
+      M["refined"]["MY_mean_Nm"] = B.MY;
+      M["refined"]["P_mean_W"] = B.P;
+      const double dr = rel_diff(L, B);
+      M["resolution_rel"] = dr;
+      ok = ok && b.status == cp::Status::ok && dr < p.real("tolerance.resolution");
+    } else {
+      ok = false;
+    }
+  }
+  ctx.result.reference = {
+      {"weight_N", weight},
+      {"body_drag_N", "0.369 (eq. 5 at 15 m/s)"},
+      {"periodicity_rel", "< tolerance.periodic: |F_last - F_previous| / |F_last| (X, Z)"},
+      {"lift_peak_phase_t_over_T", "|.| < tolerance.peak_phase (0 = mid-downstroke)"},
+      {"FX_mean_downstroke_N", "> 0 (thrust in the downstroke, section 5.1)"},
+      {"resolution_rel", "< tolerance.resolution, h vs h / refine_factor"}};
+  ctx.result.passed = ok;
+}
+
+}  // namespace
+
+FLAPSIM_REGISTER_KIND(ibis_fixed, [] {
+  scenario::Kind k;
+  k.name = "ibis-fixed";
+  k.summary = "Ibis flapping in the VPM flow, body held fixed: forces, moments, power, wake";
+  k.validation = true;
+  keys(k.schema);
+  k.run = run_ibis_fixed;
+  k.plot_scripts = {"plot_coupling.py"};
+  return k;
+}());
+
+}  // namespace flapsim::cases

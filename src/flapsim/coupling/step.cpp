@@ -1,0 +1,237 @@
+#include "flapsim/coupling/step.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/multibody/dynamics.hpp"
+#include "flapsim/multibody/kinematics.hpp"
+#include "flapsim/vpm/solver.hpp"
+
+namespace flapsim::coupling {
+
+namespace fb = flapsim::bird;
+namespace mb = flapsim::multibody;
+namespace geo = flapsim::geometry;
+namespace ll = flapsim::liftingline;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Adds the time since t0 to acc and restarts t0.
+void lap(Clock::time_point& t0, double& acc) {
+  const auto t1 = Clock::now();
+  acc += std::chrono::duration<double>(t1 - t0).count();
+  t0 = t1;
+}
+
+fb::BirdSpec checked_spec(const CouplingOptions& o) {
+  if (!o.bird.feathers) throw InputError("coupling", "the coupled bird needs its feathers");
+  if (!(o.dt > 0)) throw InputError("coupling", "the flow step dt must be positive");
+  if (o.mb_substeps < 1) throw InputError("coupling", "mb_substeps must be >= 1");
+  if (!o.polar) throw InputError("coupling", "no polar given");
+  return o.bird;
+}
+
+vpm::VpmOptions flow_options(const CouplingOptions& o) {
+  vpm::VpmOptions v = o.vpm;
+  v.u_inf = Vec3(-o.U0, 0, 0);
+  v.nu = o.nu;
+  return v;
+}
+
+}  // namespace
+
+CoupledBird::CoupledBird(const CouplingOptions& o)
+    : o_(o),
+      bird_(fb::build_bird(checked_spec(o))),
+      gait_(o.gait, o.relations, 0.25, -1.0),
+      s_(bird_.model),
+      integ_(bird_.model),
+      d_(bird_.model),
+      d_lines_(bird_.model),
+      loads_(bird_.model) {
+  o_.line.rho = o.rho;
+  o_.line.nu = o.nu;
+  motion_ = fb::gait_motion(bird_, gait_, gait_);
+  const mb::Model& m = bird_.model;
+  VecX qdd = VecX::Zero(m.nq);
+  motion_(0.0, s_.q, s_.qd, qdd);
+  fb::settle_feathers(bird_, s_);
+  flow_ = std::make_unique<vpm::VpmSolver>(flow_options(o_));
+  lines_.resize(2);
+  for (int side = 0; side < 2; ++side) {
+    lines_[side].name = side == 0 ? "right" : "left";
+    lines_[side].polar = o_.polar;
+  }
+  // The line one step before the start (the gait at -dt, feathers as settled at 0), so that the
+  // first step's finite-difference velocities are those of the gait.
+  mb::State sp = s_;
+  motion_(-o_.dt, sp.q, sp.qd, qdd);
+  sp.t = -o_.dt;
+  mb::forward_kinematics(m, sp.q, sp.qd, d_);
+  for (int side = 0; side < 2; ++side)
+    prev_[side] = extract_wing_line(bird_, d_, sp.q, side, o_.line_points, nullptr);
+}
+
+CoupledBird::~CoupledBird() = default;
+
+Vec3 CoupledBird::cog() const {
+  const int b = bird_.body;
+  return d_lines_.p_I[b] + d_lines_.R_I[b] * bird_.model.frames[b].com;
+}
+
+const StepReport& CoupledBird::step() {
+  const mb::Model& m = bird_.model;
+  const double dt = o_.dt;
+  auto t0 = Clock::now();
+  r_ = StepReport{};
+  r_.t = s_.t;
+
+  // 1-2. gait and multibody state at t_n (the driven coordinates were set by the last step).
+  VecX qdd = VecX::Zero(m.nq);
+  motion_(s_.t, s_.q, s_.qd, qdd);
+  mb::forward_kinematics(m, s_.q, s_.qd, d_lines_);
+  {  // the bird must be upright and inside the flow grid (freed body coordinates)
+    const double pitch = s_.q[bird_.body_coord[fb::kBodyPitch]],
+                 roll = s_.q[bird_.body_coord[fb::kBodyRoll]];
+    if (!(std::abs(pitch) < kPi / 2 && std::abs(roll) < kPi / 2)) {
+      r_.status = Status::tumbled;
+      r_.status_detail =
+          "body attitude (|pitch| or |roll| >= 90 deg) at step " + std::to_string(n_);
+      return r_;
+    }
+    const vpm::Grid& g = flow_->grid();
+    const double margin = 3 * g.h;
+    for (int side = 0; side < 2; ++side)
+      for (const Vec3& x : {fb::wingtip_position(bird_, d_lines_, side), cog()}) {
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+          inside = inside && x[a] > g.origin[a] + margin &&
+                   x[a] < g.origin[a] + (g.n[a] - 1) * g.h - margin;
+        if (!inside) {
+          r_.status = Status::left_domain;
+          r_.status_detail =
+              "bird position (wing tip or CoG) outside the flow grid at step " + std::to_string(n_);
+          return r_;
+        }
+      }
+  }
+  lap(t0, times_.gait_multibody);
+
+  // 3-4. wing geometry (contours of both wings, inside extract_wing_line) and lifting lines:
+  // extraction (warm start: the previous line), twist, velocities.
+  const Vec3 c = cog();
+  for (int side = 0; side < 2; ++side) {
+    ExtractionStats es;
+    line_[side] = extract_wing_line(bird_, d_lines_, s_.q, side, o_.line_points, &prev_[side], &es);
+    r_.extraction_attempts += es.attempts;
+    r_.extraction_fallbacks += es.fallback ? 1 : 0;
+    r_.extraction_iterations += line_[side].iterations;
+    const auto motion = geo::finite_difference_motion(prev_[side], line_[side], dt);
+    lines_[side].geometry = to_line_geometry(line_[side], motion, side);
+    lines_[side].moment_point = c;
+    prev_[side] = line_[side];
+  }
+  have_prev_ = true;
+  lap(t0, times_.lines);
+
+  // 5. flow sample: free stream + wake at the points of both lines.
+  std::vector<Vec3> x, u;
+  for (const auto& L : lines_)
+    for (const auto& p : L.geometry) x.push_back(p.x);
+  flow_->sample_velocity(x, u, vpm::Include::WakeOnly);
+  std::vector<std::vector<Vec3>> u_flow(2);
+  u_flow[0].assign(u.begin(), u.begin() + lines_[0].geometry.size());
+  u_flow[1].assign(u.begin() + lines_[0].geometry.size(), u.end());
+  lap(t0, times_.flow_sample);
+
+  // 6. circulation and forces.
+  const ll::StepReport sr = ll::solve_step(lines_, u_flow, o_.line, dt);
+  r_.newton_iterations = sr.iterations;
+  r_.converged = sr.converged;
+  for (int side = 0; side < 2; ++side) {
+    const ll::LineResult& R = lines_[side].result;
+    r_.force_wing[side] = R.force;
+    r_.force_line += R.force;
+    r_.moment_cog += R.moment;
+    r_.polar_extended += R.polar_extended;
+  }
+  lap(t0, times_.circulation);
+
+  // 7. feather loads (+ body drag at the CoG; gravity is in the model), torques and power.
+  loads_.clear();
+  for (int side = 0; side < 2; ++side) {
+    const auto feathers = feather_segments(bird_, d_lines_, side);
+    const std::size_t n = line_[side].points.size();
+    std::vector<Vec3> px(n), pf(n), pm(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const ll::PointResult& pr = lines_[side].result.points[solver_index(k, n, side)];
+      px[k] = line_[side].points[k].position;
+      pf[k] = pr.force;
+      pm[k] = pr.moment;
+    }
+    const auto fl = geo::transfer_line_forces(feathers, px, pf, pm);
+    for (int k = 0; k < fb::kFeathers; ++k) {
+      const fb::FeatherIndex& fi = bird_.wing[side].feather[k];
+      loads_.add(fi.frame, 0.5 * (fi.root_frame + fi.tip_frame), fl[k].force, fl[k].moment);
+    }
+  }
+  {
+    const int b = bird_.body;
+    const Vec3 com = m.frames[b].com;
+    const Vec3 v_body = mb::point_velocity(d_lines_, b, com);
+    r_.drag_body = geo::body_drag(o_.drag, o_.rho, Vec3(-o_.U0, 0, 0) - v_body);
+    loads_.add(b, com, r_.drag_body);
+  }
+  integ_.evaluate(m, motion_, loads_, s_, d_);
+  const auto Pj = fb::joint_power(bird_, s_.q, s_.qd, d_.tau);
+  for (int side = 0; side < 2; ++side) {
+    r_.power_wing[side] = 0;
+    for (int j = 0; j < fb::kWingJoints; ++j) {
+      r_.tau[side][j] = d_.tau[bird_.wing[side].coord[j]];
+      r_.power_wing[side] += Pj[side][j];
+    }
+    r_.power += r_.power_wing[side];
+  }
+  lap(t0, times_.feathers);
+
+  // 8. multibody step t_n -> t_{n+1} (substeps; loads held constant in I).
+  const double h = dt / o_.mb_substeps;
+  for (int i = 0; i < o_.mb_substeps; ++i) integ_.step_rk4(m, motion_, loads_, h, s_, d_);
+  for (int i = 0; i < m.nq; ++i)
+    if (!std::isfinite(s_.q[i])) throw RunError(n_, "multibody state", "non-finite coordinate");
+  lap(t0, times_.multibody_step);
+
+  // 9. VPM step with the new shed and bound vorticity.
+  std::vector<ll::VortexParticle> shed, bound;
+  ll::shed_particles(lines_, o_.line, shed);
+  ll::bound_particles(lines_, o_.line, bound);
+  std::vector<Vec3> px, pa;
+  for (const auto& p : shed) px.push_back(p.x), pa.push_back(p.alpha);
+  if (!px.empty()) flow_->add_particles(px, pa, 0.0);
+  px.clear();
+  pa.clear();
+  for (const auto& p : bound) px.push_back(p.x), pa.push_back(p.alpha);
+  flow_->set_bound_vorticity(px, pa, 0.0);
+  ll::end_step(lines_);
+  flow_->step(dt);
+  r_.particles = flow_->particles().size();
+  lap(t0, times_.vpm_step);
+  ++n_;
+  return r_;
+}
+
+void total_load(const mb::Loads& loads, const mb::Data& d, const Vec3& o, Vec3& force,
+                Vec3& moment) {
+  force.setZero();
+  moment.setZero();
+  for (const mb::PointLoad& p : loads.points) {
+    const Vec3 x = mb::point_position(d, p.frame, p.p_frame);
+    force += p.f_I;
+    moment += (x - o).cross(p.f_I) + p.m_I;
+  }
+}
+
+}  // namespace flapsim::coupling

@@ -1,0 +1,155 @@
+// coupling: the bird-flow time loop (paper section 2.3; DESIGN.md "coupling"; docs/coupling.md).
+//
+// One flow step from t_n to t_{n+1} = t_n + dt is these named stages, in this order:
+//   1. gait          the wings' prescribed q, q̇, q̈ at t_n (bird::gait_motion; the multibody
+//                    state already sits at t_n);
+//   2. multibody     forward kinematics of the state at t_n (positions of bones and feathers);
+//   3. geometry      wing contours of both wings (geometry::build_wing_contour from the
+//                    skeleton and feather tips; the left wing is the mirror image);
+//   4. lines         lifting-line extraction (appendix C, warm-started from the previous step,
+//                    with the forearm twist of the wrist rotation) and point velocities by
+//                    first-order finite differences from the previous step's line;
+//   5. flow sample   u at the line points: VpmSolver::sample_velocity(WakeOnly) (free stream +
+//                    free vorticity); the lines add their own other segments (Biot-Savart)
+//                    inside the circulation solve;
+//   6. circulation   liftingline::solve_step with the AS6092 polars (Re per point), forces;
+//   7. feathers      each point's force (+ section moment) to its nearest feather (force at
+//                    the centre + moment), body drag (eq. 5) at the body's CoG, gravity (in
+//                    the multibody model); then the joint torques and power at t_n;
+//   8. multibody step  RK4 substeps t_n -> t_{n+1}, loads held constant in I;
+//   9. vpm step      the shed particles of step 6 are added, the bound vorticity set, and the
+//                    VPM advances t_n -> t_{n+1}.
+// Accuracy and lag: the coupling is explicit and staggered. The loads computed at t_n are held
+// over [t_n, t_{n+1}] by the multibody (its RK4 is O(dt_mb^4) for given loads, but the loads
+// are a zeroth-order hold: O(dt) lag); the line velocities are backward differences (O(dt));
+// the shed sheet covers [t_{n-1}, t_n] and enters the flow when it steps to t_{n+1}: the line
+// sees its own newest shed vorticity through its sheet Biot-Savart, not through the grid. The
+// scheme is therefore first order in dt overall, with a coupling lag of one flow step between
+// the aerodynamic load and the structure's response (the paper's loose coupling, section 2.3).
+//
+// Frames: the multibody's inertial frame I is the flow frame D (both move with the domain at
+// U0; the air comes at (-U0, 0, 0)). With all body coordinates locked (default) the body sits
+// at its lock values. Freed body coordinates fly; the run checks each step that the bird is
+// inside the flow grid (margin: the kernel support) and upright (|pitch|, |roll| < 90 deg) and
+// otherwise stops (Status::left_domain / tumbled): not an exception, the summary says which
+// step and quantity.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "flapsim/bird/bird.hpp"
+#include "flapsim/bird/power.hpp"
+#include "flapsim/coupling/wing_geometry.hpp"
+#include "flapsim/geometry/body_drag.hpp"
+#include "flapsim/liftingline/solve.hpp"
+#include "flapsim/multibody/integrator.hpp"
+#include "flapsim/polar/polar.hpp"
+#include "flapsim/vpm/options.hpp"
+
+namespace flapsim::vpm {
+class VpmSolver;
+}
+
+namespace flapsim::coupling {
+
+struct CouplingOptions {
+  bird::BirdSpec bird;    ///< feathers must be on; body roles Locked by default
+  bird::GaitParams gait;  ///< rad, Hz
+  bird::GaitRelations relations;
+  double U0 = 15.0;              ///< m/s, flight speed (free stream (-U0, 0, 0) in D)
+  double rho = 1.225;            ///< kg/m^3
+  double nu = 1.48e-5;           ///< m^2/s
+  double dt = 0.0;               ///< s, flow step
+  int mb_substeps = 1;           ///< multibody RK4 steps per flow step
+  int line_points = 24;          ///< lifting-line points per wing (root and tip included)
+  vpm::VpmOptions vpm;           ///< grid, kernels, outflow; u_inf and nu are set from U0, nu
+  liftingline::LineParams line;  ///< rho and nu are set from above
+  geometry::BodyDragParams drag{0.291, 9.19e-3};
+  std::shared_ptr<const polar::Polar> polar;  ///< AS6092 (TabulatedPolar)
+};
+
+/// Wall time of each stage, s (accumulated over all steps). `lines` holds stages 3 and 4
+/// (the contour is rebuilt inside each extraction attempt; it is ~1 % of the extraction).
+struct StageTimes {
+  double gait_multibody = 0, lines = 0, flow_sample = 0, circulation = 0, feathers = 0,
+         multibody_step = 0, vpm_step = 0;
+  double total() const {
+    return gait_multibody + lines + flow_sample + circulation + feathers + multibody_step +
+           vpm_step;
+  }
+};
+
+enum class Status { ok, left_domain, tumbled };
+
+/// What one step measured (at t_n, the time of the line solve).
+struct StepReport {
+  double t = 0;                      ///< s
+  Vec3 force_line = Vec3::Zero();    ///< N, both lines, frame I
+  std::array<Vec3, 2> force_wing{};  ///< N, per wing
+  Vec3 moment_cog = Vec3::Zero();    ///< N m, lines' forces + section moments, about CoG
+  Vec3 drag_body = Vec3::Zero();     ///< N, eq. 5
+  std::array<std::array<double, bird::kWingJoints>, 2> tau{};  ///< N m, [side][joint]
+  std::array<double, 2> power_wing{};  ///< W, sum tau qd of the 6 joints (+twist work)
+  double power = 0;                    ///< W, both wings
+  int newton_iterations = 0;
+  bool converged = true;
+  int extraction_iterations = 0;
+  int extraction_attempts = 0;   ///< both wings (2 = both converged at the first try)
+  int extraction_fallbacks = 0;  ///< wings whose line is the re-projected first guess
+  long polar_extended = 0;
+  std::size_t particles = 0;
+  Status status = Status::ok;
+  std::string status_detail;  ///< quantity that failed, if any
+};
+
+class CoupledBird {
+ public:
+  explicit CoupledBird(const CouplingOptions& o);  ///< settles the feathers at t = 0
+  ~CoupledBird();
+  CoupledBird(const CoupledBird&) = delete;
+  CoupledBird& operator=(const CoupledBird&) = delete;
+
+  /// One flow step (stages 1-9). Returns the report of t_n. After a status other than ok the
+  /// state is not advanced. Throws RunError for NaN / blow-up (from the solvers).
+  const StepReport& step();
+
+  const CouplingOptions& options() const { return o_; }
+  const bird::Bird& bird() const { return bird_; }
+  const multibody::State& state() const { return s_; }
+  /// Kinematics of the state at the time of the last line solve (t_n of the last step).
+  const multibody::Data& data_at_lines() const { return d_lines_; }
+  const multibody::Loads& loads() const { return loads_; }  ///< applied at the last step
+  const std::vector<liftingline::Line>& lines() const { return lines_; }  ///< [side]
+  const std::array<geometry::LiftingLine, 2>& extracted() const { return line_; }
+  vpm::VpmSolver& flow() { return *flow_; }
+  const StageTimes& times() const { return times_; }
+  long steps() const { return n_; }
+  Vec3 cog() const;  ///< m, body centre of gravity at the last line solve
+
+ private:
+  CouplingOptions o_;
+  bird::Bird bird_;
+  bird::Gait gait_;
+  multibody::PrescribedMotion motion_;
+  multibody::State s_;
+  multibody::Integrator integ_;
+  multibody::Data d_, d_lines_;
+  multibody::Loads loads_;
+  std::unique_ptr<vpm::VpmSolver> flow_;
+  std::vector<liftingline::Line> lines_;
+  std::array<geometry::LiftingLine, 2> line_, prev_;
+  bool have_prev_ = false;
+  StageTimes times_;
+  StepReport r_;
+  long n_ = 0;
+};
+
+/// Sum of the applied point loads about point o (m): total force (N) and moment (N m), frame I.
+/// loads' points are converted with the kinematics d (positions of the frames).
+void total_load(const multibody::Loads& loads, const multibody::Data& d, const Vec3& o, Vec3& force,
+                Vec3& moment);
+
+}  // namespace flapsim::coupling

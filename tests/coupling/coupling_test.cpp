@@ -1,0 +1,172 @@
+// Tests of the bird-flow coupling (coupling/step.hpp, coupling/wing_geometry.hpp) on the real
+// ibis (bird::build_bird with feathers, figure-6 gait) and a tiny VPM grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flapsim/coupling/step.hpp"
+#include "flapsim/multibody/kinematics.hpp"
+#include "flapsim/polar/tabulated.hpp"
+#include "flapsim/vpm/solver.hpp"
+
+namespace flapsim::coupling {
+namespace {
+
+namespace fb = flapsim::bird;
+
+fb::GaitParams figure6() {
+  return {5 * kDegToRad, 2 * kDegToRad, 60 * kDegToRad, 30 * kDegToRad, 4.0};
+}
+
+CouplingOptions tiny_options() {
+  CouplingOptions o;
+  o.bird.feathers = true;
+  o.gait = figure6();
+  const double h = 0.1;  // tiny grid: speed, not accuracy
+  o.dt = 0.25 / 40;      // U0 dt = 0.94 h
+  o.mb_substeps = 10;
+  o.line_points = 9;
+  const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
+  o.polar = std::make_shared<polar::TabulatedPolar>(
+      polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",
+                                   d + "as6092_Re180k_N9.pol", d + "as6092_Re250k_N9.pol"}));
+  o.line.spacing = h;
+  o.line.delta = 2 * h;
+  o.line.particle_volume = h * h * h;
+  o.vpm.grid.h = h;
+  o.vpm.grid.origin = Vec3(-1.5, -1.0, -0.9);
+  o.vpm.grid.n = {21, 21, 19};
+  o.vpm.outflow.enabled = true;
+  o.vpm.outflow.length = 0.4;
+  o.vpm.outflow.rate = 100;
+  return o;
+}
+
+TEST(CoupledStep, RunsStepsWithFiniteForcesAndLift) {
+  CoupledBird c(tiny_options());
+  StepReport r;
+  for (int i = 0; i < 4; ++i) r = c.step();
+  ASSERT_EQ(r.status, Status::ok);
+  for (int a = 0; a < 3; ++a) EXPECT_TRUE(std::isfinite(r.force_line[a]));
+  EXPECT_TRUE(std::isfinite(r.power));
+  // Near mid-downstroke the wings lift (Z down: F_Z < 0) by a sizeable fraction of the weight
+  // (11.8 N): the paper's lifting-line lift peaks well above it (figure 14).
+  EXPECT_LT(r.force_line.z(), -2.0);
+  // Symmetric gait, symmetric wings: the side forces of the two wings cancel (to the
+  // extraction and Newton tolerances, far below 1e-6 N).
+  EXPECT_NEAR(r.force_wing[0].y(), -r.force_wing[1].y(), 1e-6 * r.force_line.norm());
+  EXPECT_NEAR(r.force_wing[0].z(), r.force_wing[1].z(), 1e-6 * r.force_line.norm());
+  EXPECT_GT(r.particles, 0u);
+  EXPECT_EQ(c.steps(), 4);
+}
+
+TEST(CoupledStep, ForceTransferPreservesForceAndMomentThroughTheChain) {
+  CoupledBird c(tiny_options());
+  c.step();
+  c.step();
+  // Line totals: sum of point forces and moments, about two points.
+  for (const Vec3& o : {Vec3(0, 0, 0), Vec3(0.3, -1.2, 0.7)}) {
+    Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+    for (const auto& L : c.lines())
+      for (std::size_t k = 0; k < L.geometry.size(); ++k) {
+        F += L.result.points[k].force;
+        M += (L.geometry[k].x - o).cross(L.result.points[k].force) + L.result.points[k].moment;
+      }
+    // Applied loads minus the body drag (the last point load, at the CoG).
+    multibody::Loads feathers = c.loads();
+    feathers.points.pop_back();
+    Vec3 Ff, Mf;
+    total_load(feathers, c.data_at_lines(), o, Ff, Mf);
+    const double fs = F.norm(), ms = M.norm() + fs * 1.0;
+    EXPECT_LT((Ff - F).norm(), 1e-12 * fs);  // round-off only
+    EXPECT_LT((Mf - M).norm(), 1e-12 * ms);
+  }
+}
+
+TEST(CoupledStep, BodyDragAt15msIsThePapers) {
+  CoupledBird c(tiny_options());
+  const StepReport& r = c.step();
+  // Eq. 5: 0.291 * 0.5 * 1.225 * 15^2 * 9.19e-3 = 0.3685 N; the paper quotes 0.369 N (3 digits).
+  EXPECT_NEAR(r.drag_body.norm(), 0.369, 0.0005);
+  EXPECT_LT(r.drag_body.x(), 0.0);  // along the air's velocity relative to the body (-X)
+  EXPECT_NEAR(r.drag_body.y(), 0.0, 1e-15);
+  EXPECT_NEAR(r.drag_body.z(), 0.0, 1e-15);
+}
+
+// Real bird, many poses over a period (gait only, feathers settled at t = 0 and held): the
+// extracted line is orthogonal to the chord and at the quarter chord at every point.
+TEST(WingGeometry, ExtractionInvariantsOverAPeriodOfTheRealBird) {
+  fb::BirdSpec spec;
+  const fb::Bird b = fb::build_bird(spec);
+  const fb::Gait g(figure6());
+  const auto motion = fb::gait_motion(b, g, g);
+  multibody::State s(b.model);
+  VecX qdd = VecX::Zero(b.model.nq);
+  motion(0.0, s.q, s.qd, qdd);
+  fb::settle_feathers(b, s);
+  multibody::Data d(b.model);
+  int fallbacks = 0;
+  for (int k = 0; k < 16; ++k) {
+    motion(k * 0.25 / 16, s.q, s.qd, qdd);
+    multibody::forward_kinematics(b.model, s.q, d);
+    for (int side = 0; side < 2; ++side) {
+      ExtractionStats st;
+      const auto L = extract_wing_line(b, d, s.q, side, 24, nullptr, &st);
+      fallbacks += st.fallback;
+      // Tolerances: the extraction's own (1e-10 on |chord . line| before the twist, which
+      // rotates the chord about the line and so keeps it orthogonal to round-off) and
+      // round-off on the quarter point (m, wing scale 0.7 m).
+      // The re-projected fallback is orthogonal too but not on the converged sections.
+      if (!st.fallback) {
+        EXPECT_LE(L.max_residual, 1e-10);
+      }
+      for (const auto& p : L.points) {
+        EXPECT_LT(std::abs(p.chord_dir.dot(p.line_dir)), 1e-9) << "pose " << k;
+        if (st.fallback) continue;
+        EXPECT_LT((p.position - (p.leading + 0.25 * (p.trailing - p.leading))).norm(), 1e-12);
+        EXPECT_NEAR(p.chord, (p.trailing - p.leading).norm(), 1e-12);
+      }
+      // Solver geometry: valid for liftingline (throws otherwise), up = -Z-ish on both wings
+      // at mid-downstroke (flat wing, up is -Z in frame I).
+      std::vector<geometry::PointMotion> m(L.points.size(), {Vec3::Zero(), Vec3::Zero()});
+      const auto G = to_line_geometry(L, m, side);
+      EXPECT_NO_THROW(liftingline::check_geometry(G, side ? "left" : "right"));
+      if (k == 0) {
+        EXPECT_LT(G[G.size() / 2].e_up.z(), -0.8);
+      }
+    }
+  }
+  // Cold starts on 32 wing poses at 24 points: measured 4 fallbacks (2 poses, both wings;
+  // docs/coupling.md); more would mean the extraction got worse.
+  EXPECT_LE(fallbacks, 4);
+}
+
+// The wing area does not depend on the number of line points beyond the discretisation of
+// the trapezoid rule (chord varies smoothly except at the wrist): 24 vs 48 points within 2 %.
+TEST(WingGeometry, AreaIndependentOfPointCount) {
+  fb::BirdSpec spec;
+  const fb::Bird b = fb::build_bird(spec);
+  const fb::Gait g(figure6());
+  const auto motion = fb::gait_motion(b, g, g);
+  multibody::State s(b.model);
+  VecX qdd = VecX::Zero(b.model.nq);
+  motion(0.0, s.q, s.qd, qdd);
+  fb::settle_feathers(b, s);
+  multibody::Data d(b.model);
+  multibody::forward_kinematics(b.model, s.q, d);
+  auto area = [&](int n) {
+    const auto L = extract_wing_line(b, d, s.q, 0, n, nullptr);
+    std::vector<geometry::PointMotion> m(L.points.size(), {Vec3::Zero(), Vec3::Zero()});
+    const auto G = to_line_geometry(L, m, 0);
+    const auto w = liftingline::span_weights(G);
+    double S = 0;
+    for (std::size_t k = 0; k < w.size(); ++k) S += G[k].chord * w[k];
+    return S;
+  };
+  const double s24 = area(24), s48 = area(48);
+  EXPECT_NEAR(s24 / s48, 1.0, 0.02);
+  EXPECT_GT(s48, 0.05);  // an ibis wing is ~0.1 m^2 (span 1.4 m, chord ~0.15 m)
+}
+
+}  // namespace
+}  // namespace flapsim::coupling
