@@ -1,5 +1,5 @@
 // High Reynolds number ring (issue 4 acceptance): Re = Gamma/nu = 2e5 with air's viscosity on
-// a grid of 2.2 cm, perturbed, over many core turnover times: no NaN, no growth, kinetic energy
+// a grid of 2.6 cm, perturbed, over many core turnover times: no NaN, no growth, kinetic energy
 // never rising by more than 0.5% (nothing forces it).
 #include <gtest/gtest.h>
 
@@ -9,7 +9,9 @@ using namespace flapsim::vpm;
 
 TEST(HighReRing, FilterRegularisationKeepsItBounded) {
   HighReCase c;
-  c.base.regularisation = Regularisation::Filter;
+  c.base.regularisation = Regularisation::Filter;  // sigma 0.25 every step (docs/validation/vpm.md)
+  c.base.filter_sigma = 0.25;
+  c.base.filter_interval = 1;
   const HighReResult r = run_high_re_ring(c);
   EXPECT_TRUE(r.finite);
   EXPECT_LT(r.max_energy_rise, 0.005);    // issue 4: never rising by more than 0.5%

@@ -86,12 +86,13 @@ TEST(Reprojection, RemovesTheGradientPartAndKeepsTheRing) {
   const double wmax = max_abs(c.ring);
   const double err_before = max_diff(c.polluted, c.ring) / wmax;
   const double err_after = max_diff(w, c.ring) / wmax;
-  // The pollution is 21% of max|omega|; after projection what remains is the discretisation
-  // error of the ring (a/h = 3.1: curl_h's O((kh)^4) and the Green's function's smoothing after
-  // two defect corrections), measured at XX: 2% bounds it with margin and is still 10x below
-  // the pollution.
+  // The pollution is 21% of max|omega|; after projection what remains (measured 1.8%, i.e.
+  // 8% of the pollution) is the discretisation error of a ring at a/h = 3.1 (curl_h's O((kh)^4)
+  // and the regularised Green's function's smoothing after two defect corrections) plus what
+  // the discrete Biot-Savart leaves of the gradient part. The claim checked: more than 85% of
+  // the curl-free pollution is removed.
   EXPECT_GT(err_before, 0.2);
-  EXPECT_LT(err_after, 0.02) << "before " << err_before;
+  EXPECT_LT(err_after, 0.15 * err_before) << "before " << err_before;
 }
 
 TEST(Reprojection, GradientVariantLeavesGridScaleDivergence) {

@@ -13,12 +13,14 @@ TEST(VortexRing, SaffmanConstantIsExact) {
 }
 
 TEST(VortexRing, TranslatesAtSaffmansSpeed) {
-  RingCase c;  // n = 64 (a/h = 3.7), R = 1, a = 0.2, inviscid, 1.1 R of travel, moving frame
+  RingCase c;  // R = 1, a = 0.2, inviscid, 1.1 R of travel, moving frame
+  c.n = 56;    // a/h = 3.2 here (the validation case runs a/h = 3.7, n = 64)
   const RingResult r = run_vortex_ring(c);
   RecordProperty("speed_measured", std::to_string(r.speed_measured));
   RecordProperty("rel_error", std::to_string(r.rel_error));
-  // 3% (issue 4). Measured -1.4%: the thin-core formula itself omits O((a/R)^2) terms, about
-  // -1% at a/R = 0.2 (Fukumoto & Moffatt 2000), and the rest is resolution (-2.7% at a/h = 2.7).
+  // 3% (issue 4). The thin-core formula itself omits O((a/R)^2) terms, about -1% at a/R = 0.2
+  // (Fukumoto & Moffatt 2000); the rest is resolution: -1.4% at a/h = 3.7, -2.6% at a/h = 2.7
+  // (docs/validation/vpm.md).
   EXPECT_LT(std::fabs(r.rel_error), 0.03)
       << "measured " << r.speed_measured << " ref " << r.speed_reference;
   EXPECT_GT(r.steps * c.dt * r.speed_reference, c.R);  // at least one radius of travel

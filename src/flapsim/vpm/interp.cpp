@@ -66,6 +66,74 @@ inline void point_stencil(Kernel kernel, const Grid& g, const std::array<bool, 3
   }
 }
 
+// 1-D weights of a point whose stencil lies inside the grid: first node and M weights.
+template <int M>
+inline int weights1(Kernel kernel, double s, double* w) {
+  const Stencil1 st = stencil1(kernel, s);
+  for (int a = 0; a < M; ++a) w[a] = st.w[a];
+  return st.i0;
+}
+
+// True when the point's whole stencil is inside the grid without wrapping.
+template <int M>
+inline bool interior(const Grid& g, const double* s) {
+  for (int a = 0; a < 3; ++a) {
+    const double i0 = std::floor(s[a]) - (M / 2 - 1);
+    if (!(i0 >= 0 && i0 + M - 1 <= g.n[a] - 1)) return false;
+  }
+  return true;
+}
+
+template <int M>
+inline void gather_interior(Kernel kernel, const Grid& g, const double* s,
+                            const std::vector<const double*>& fields, double* acc) {
+  double wx[M], wy[M], wz[M];
+  const int i0 = weights1<M>(kernel, s[0], wx), j0 = weights1<M>(kernel, s[1], wy),
+            k0 = weights1<M>(kernel, s[2], wz);
+  const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
+  const std::size_t base = std::size_t(i0) + n0 * std::size_t(j0) + n01 * std::size_t(k0);
+  const int nf = static_cast<int>(fields.size());
+  for (int f = 0; f < nf; ++f) {
+    const double* fv = fields[f] + base;
+    double a = 0.0;
+    for (int kk = 0; kk < M; ++kk) {
+      double b = 0.0;
+      for (int jj = 0; jj < M; ++jj) {
+        const double* row = fv + n01 * kk + n0 * jj;
+        double c = 0.0;
+        for (int ii = 0; ii < M; ++ii) c += wx[ii] * row[ii];
+        b += wy[jj] * c;
+      }
+      a += wz[kk] * b;
+    }
+    acc[f] = a;
+  }
+}
+
+template <int M>
+inline void scatter_interior(Kernel kernel, const Grid& g, const double* s, const double* a,
+                             double* o0, double* o1, double* o2) {
+  double wx[M], wy[M], wz[M];
+  const int i0 = weights1<M>(kernel, s[0], wx), j0 = weights1<M>(kernel, s[1], wy),
+            k0 = weights1<M>(kernel, s[2], wz);
+  const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
+  const std::size_t base = std::size_t(i0) + n0 * std::size_t(j0) + n01 * std::size_t(k0);
+  for (int kk = 0; kk < M; ++kk)
+    for (int jj = 0; jj < M; ++jj) {
+      const double wyz = wy[jj] * wz[kk];
+      const double b0 = a[0] * wyz, b1 = a[1] * wyz, b2 = a[2] * wyz;
+      const std::size_t row = base + n01 * kk + n0 * jj;
+      double* r0 = o0 + row;
+      double* r1 = o1 + row;
+      double* r2 = o2 + row;
+      for (int ii = 0; ii < M; ++ii) {
+        r0[ii] += wx[ii] * b0;
+        r1[ii] += wx[ii] * b1;
+        r2[ii] += wx[ii] * b2;
+      }
+    }
+}
+
 }  // namespace
 
 Interpolator::Interpolator(const Grid& grid, std::array<bool, 3> periodic, Kernel kernel)
@@ -140,12 +208,24 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
     double* o2 = omega.c[2].data();
     for (std::size_t r = block_start_[b]; r < block_start_[b + 1]; ++r) {
       const std::size_t q = order_[r];
+      const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
+                   a2 = p.alpha[2][q] * inv_h3;
+      const double sg[3] = {(p.x[0][q] - grid_.origin[0]) / grid_.h,
+                            (p.x[1][q] - grid_.origin[1]) / grid_.h,
+                            (p.x[2][q] - grid_.origin[2]) / grid_.h};
+      const double av[3] = {a0, a1, a2};
+      if (m == 4 && interior<4>(grid_, sg)) {
+        scatter_interior<4>(kernel_, grid_, sg, av, o0, o1, o2);
+        continue;
+      }
+      if (m == 6 && interior<6>(grid_, sg)) {
+        scatter_interior<6>(kernel_, grid_, sg, av, o0, o1, o2);
+        continue;
+      }
       if (m == 4)
         point_stencil<4>(kernel_, grid_, periodic_, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
       else
         point_stencil<6>(kernel_, grid_, periodic_, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
-      const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
-                   a2 = p.alpha[2][q] * inv_h3;
       for (int t = 0; t < m3; ++t) {
         o0[id[t]] += w[t] * a0;
         o1[id[t]] += w[t] * a1;
@@ -180,6 +260,21 @@ void Interpolator::m2p(const std::vector<const double*>& fields,
   const long long np = static_cast<long long>(npoints);
 #pragma omp parallel for schedule(static)
   for (long long q = 0; q < np; ++q) {
+    const double sg[3] = {(x[0][q] - grid_.origin[0]) / grid_.h,
+                          (x[1][q] - grid_.origin[1]) / grid_.h,
+                          (x[2][q] - grid_.origin[2]) / grid_.h};
+    if (m == 4 && interior<4>(grid_, sg)) {
+      double acc[16];
+      gather_interior<4>(kernel_, grid_, sg, fields, acc);
+      for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
+      continue;
+    }
+    if (m == 6 && interior<6>(grid_, sg)) {
+      double acc[16];
+      gather_interior<6>(kernel_, grid_, sg, fields, acc);
+      for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
+      continue;
+    }
     double w[216];
     std::size_t id[216];
     if (m == 4)

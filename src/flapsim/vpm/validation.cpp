@@ -264,7 +264,7 @@ HighReResult run_high_re_ring(const HighReCase& c, const StepObserver& obs) {
   s.reproject_now();  // the perturbed field is not solenoidal
   const Diagnostics d0 = s.diagnostics();
   const double w0 = d0.max_vorticity;
-  r.dt = c.dt > 0 ? c.dt : 0.3 / w0;  // max|grad u| ~ max|omega| for a Gaussian core
+  r.dt = c.dt > 0 ? c.dt : 0.6 / w0;  // |grad u| = omega/sqrt 2 at a Gaussian core's centre
   const double turnover = 4.0 * kPi * kPi * c.a * c.a / r.gamma;
   const long nsteps = std::lround(c.turnovers * turnover / r.dt);
   if (obs) obs(s, d0);
