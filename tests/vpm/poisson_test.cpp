@@ -175,6 +175,24 @@ TEST(PoissonSolver, IsDeterministic) {
   }
 }
 
+TEST(PoissonSolver, IsIndependentOfTheThreadCount) {
+  // Planes and column chunks are processed independently with the same single-threaded plans.
+  Grid g;
+  g.n = {20, 17, 9};
+  g.h = 0.05;
+  VectorField w;
+  random_field(w, g.size(), 5);
+  PoissonOptions o1, o2;
+  o1.threads = 1;
+  o2.threads = 2;
+  o1.bc[1] = o2.bc[1] = Boundary::Periodic;
+  PoissonSolver a(g, o1), b(g, o2);
+  VectorField ua = make_vector_field(g), ub = make_vector_field(g);
+  a.velocity(w, ua);
+  b.velocity(w, ub);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(ua.c[c], ub.c[c]);
+}
+
 TEST(PoissonSolver, RejectsMisSizedFields) {
   const Grid g = small_grid();
   PoissonSolver s(g, PoissonOptions{});

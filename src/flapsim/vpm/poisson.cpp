@@ -36,9 +36,13 @@ void init_fftw_threads() {
 }
 
 struct Plans {
-  fftw_plan fx = nullptr, fy = nullptr, fz = nullptr;  // forward x (r2c), y, z
-  fftw_plan bz = nullptr, by = nullptr, bx = nullptr;  // backward z, y, x (c2r)
+  fftw_plan fx = nullptr, fy = nullptr, by = nullptr, bx = nullptr;  // x (r2c/c2r) and y passes
+  // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) with
+  // single-threaded plans, so that forward z, the multiply and backward z stay in cache.
+  fftw_plan zf = nullptr, zb = nullptr, zf_rem = nullptr, zb_rem = nullptr;
 };
+
+constexpr int kZChunk = 32;  // columns per z chunk: 256 x 32 x 3 x 16 B = 393 KB at n = 128
 
 }  // namespace
 
@@ -77,6 +81,8 @@ struct PoissonSolver::Impl {
   void make_plans(Plans& p, int ncomp, unsigned flags);
   void forward(const std::vector<double>* const* in, int ncomp, const Plans& p);
   void backward(std::vector<double>* const* out, int ncomp, const Plans& p);
+  template <class Mul>
+  void z_pass(int ncomp, const Plans& p, const Mul& mul);
   void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
   std::size_t gidx(int f0, int f1, int f2) const {
     return std::size_t(f0) + std::size_t(F[0]) * (std::size_t(f1) + std::size_t(F[1]) * f2);
@@ -118,7 +124,7 @@ PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt
 PoissonSolver::Impl::~Impl() {
   std::lock_guard<std::mutex> lock(fftw_mutex());
   for (Plans* p : {&p3, &p1})
-    for (fftw_plan q : {p->fx, p->fy, p->fz, p->bz, p->by, p->bx})
+    for (fftw_plan q : {p->fx, p->fy, p->by, p->bx, p->zf, p->zb, p->zf_rem, p->zb_rem})
       if (q) fftw_destroy_plan(q);
   fftw_free(buf);
 }
@@ -127,26 +133,37 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
   const int x = int(X), m1 = M[1], m2 = M[2];
   const int nc = int(ncplx);
   double* rb = reinterpret_cast<double*>(buf);
-  {  // x: r2c in place on the lines j < n1, k < n2 (the others are zero padding)
+  // x and y: one z-plane k < n2 at a time (single-threaded plans executed by the OpenMP threads
+  // on each plane, so copy, x and y transforms of a plane stay in cache).
+  fftw_plan_with_nthreads(1);
+  {  // x: r2c in place on the lines j < n1 of a plane (the others are zero padding)
     fftw_iodim dim{M[0], 1, 1};
-    fftw_iodim hm[3] = {{n[1], 2 * x, x}, {n[2], 2 * x * m1, x * m1}, {ncomp, 2 * nc, nc}};
-    p.fx = fftw_plan_guru_dft_r2c(1, &dim, 3, hm, rb, buf, flags);
-    fftw_iodim hb[3] = {{n[1], x, 2 * x}, {n[2], x * m1, 2 * x * m1}, {ncomp, nc, 2 * nc}};
-    p.bx = fftw_plan_guru_dft_c2r(1, &dim, 3, hb, buf, rb, flags | FFTW_DESTROY_INPUT);
+    fftw_iodim hm[2] = {{n[1], 2 * x, x}, {ncomp, 2 * nc, nc}};
+    p.fx = fftw_plan_guru_dft_r2c(1, &dim, 2, hm, rb, buf, flags);
+    fftw_iodim hb[2] = {{n[1], x, 2 * x}, {ncomp, nc, 2 * nc}};
+    p.bx = fftw_plan_guru_dft_c2r(1, &dim, 2, hb, buf, rb, flags | FFTW_DESTROY_INPUT);
   }
-  {  // y: all kx, planes k < n2
+  {  // y: all kx of a plane
     fftw_iodim dim{m1, x, x};
-    fftw_iodim hm[3] = {{x, 1, 1}, {n[2], x * m1, x * m1}, {ncomp, nc, nc}};
-    p.fy = fftw_plan_guru_dft(1, &dim, 3, hm, buf, buf, FFTW_FORWARD, flags);
-    p.by = fftw_plan_guru_dft(1, &dim, 3, hm, buf, buf, FFTW_BACKWARD, flags);
+    fftw_iodim hm[2] = {{x, 1, 1}, {ncomp, nc, nc}};
+    p.fy = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
+    p.by = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
   }
-  {  // z: all (kx, ky)
+  {  // z: chunks of kZChunk columns (single-threaded plans, executed by the OpenMP threads)
     fftw_iodim dim{m2, x * m1, x * m1};
-    fftw_iodim hm[2] = {{x * m1, 1, 1}, {ncomp, nc, nc}};
-    p.fz = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
-    p.bz = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
+    const int columns = x * m1, rem = columns % kZChunk;
+    fftw_iodim hm[2] = {{std::min(kZChunk, columns), 1, 1}, {ncomp, nc, nc}};
+    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
+    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
+    if (rem > 0 && columns > kZChunk) {
+      hm[0].n = rem;
+      p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
+      p.zb_rem = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
+      FLAPSIM_CHECK(p.zf_rem && p.zb_rem, "PoissonSolver: FFTW planning failed");
+    }
+    fftw_plan_with_nthreads(nthreads);
   }
-  FLAPSIM_CHECK(p.fx && p.fy && p.fz && p.bz && p.by && p.bx,
+  FLAPSIM_CHECK(p.fx && p.fy && p.zf && p.zb && p.by && p.bx,
                 "PoissonSolver: FFTW planning failed");
 }
 
@@ -245,16 +262,12 @@ void PoissonSolver::Impl::build_green() {
 }
 
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
-  const std::size_t x = X, m1 = M[1];
-  for (int c = 0; c < ncomp; ++c) {
-    fftw_complex* b = buf + c * ncplx;
-    const double* src = in[c]->data();
+  const std::size_t x = X, m1 = M[1], plane = X * std::size_t(M[1]);
 #pragma omp parallel for schedule(static) num_threads(nthreads)
-    for (int k = 0; k < M[2]; ++k) {
-      if (k >= n[2]) {  // z padding
-        std::memset(b + x * m1 * k, 0, sizeof(fftw_complex) * x * m1);
-        continue;
-      }
+  for (int k = 0; k < n[2]; ++k) {  // (the z padding is zeroed chunk by chunk in z_pass)
+    for (int c = 0; c < ncomp; ++c) {
+      fftw_complex* b = buf + c * ncplx;
+      const double* src = in[c]->data();
       for (int j = 0; j < n[1]; ++j) {
         double* line = reinterpret_cast<double*>(b + x * (j + m1 * k));
         std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n[0]);
@@ -263,25 +276,53 @@ void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncom
       if (m1 > std::size_t(n[1]))  // y padding
         std::memset(b + x * (n[1] + m1 * k), 0, sizeof(fftw_complex) * x * (m1 - n[1]));
     }
+    fftw_complex* b = buf + plane * k;
+    fftw_execute_dft_r2c(p.fx, reinterpret_cast<double*>(b), b);
+    fftw_execute_dft(p.fy, b, b);
   }
-  fftw_execute(p.fx);
-  fftw_execute(p.fy);
-  fftw_execute(p.fz);
+}
+
+// For each chunk of (kx, ky) columns: zero the z padding, forward z, mul(p0, len, i, j) on the
+// chunk (i, j: the kx, ky index of each column), backward z. Chunks are independent: static
+// OpenMP schedule, results independent of the thread count.
+template <class Mul>
+void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
+  const std::size_t x = X, plane = X * std::size_t(M[1]);
+  const long columns = long(plane), chunks = (columns + kZChunk - 1) / kZChunk;
+#pragma omp parallel for schedule(static) num_threads(nthreads)
+  for (long q = 0; q < chunks; ++q) {
+    const std::size_t p0 = std::size_t(q) * kZChunk;
+    const int len = int(std::min<long>(kZChunk, columns - long(p0)));
+    const bool full = len == kZChunk || columns <= kZChunk;
+    int ii[kZChunk], jj[kZChunk];
+    for (int c = 0; c < len; ++c) {
+      ii[c] = int((p0 + c) % x);
+      jj[c] = int((p0 + c) / x);
+    }
+    for (int c = 0; c < ncomp; ++c)
+      for (int k = n[2]; k < M[2]; ++k)
+        std::memset(buf + c * ncplx + p0 + plane * k, 0, sizeof(fftw_complex) * len);
+    fftw_complex* b = buf + p0;
+    fftw_execute_dft(full ? p.zf : p.zf_rem, b, b);
+    mul(p0, len, ii, jj);
+    fftw_execute_dft(full ? p.zb : p.zb_rem, b, b);
+  }
 }
 
 void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, const Plans& p) {
-  fftw_execute(p.bz);
-  fftw_execute(p.by);
-  fftw_execute(p.bx);
-  const std::size_t x = X, m1 = M[1];
-  for (int c = 0; c < ncomp; ++c) {
-    const fftw_complex* b = buf + c * ncplx;
-    double* dst = out[c]->data();
+  const std::size_t x = X, m1 = M[1], plane = X * std::size_t(M[1]);
 #pragma omp parallel for schedule(static) num_threads(nthreads)
-    for (int k = 0; k < n[2]; ++k)
+  for (int k = 0; k < n[2]; ++k) {
+    fftw_complex* b = buf + plane * k;
+    fftw_execute_dft(p.by, b, b);
+    fftw_execute_dft_c2r(p.bx, b, reinterpret_cast<double*>(b));
+    for (int c = 0; c < ncomp; ++c) {
+      const fftw_complex* bc = buf + c * ncplx;
+      double* dst = out[c]->data();
       for (int j = 0; j < n[1]; ++j)
         std::memcpy(dst + grid.index(0, j, k),
-                    reinterpret_cast<const double*>(b + x * (j + m1 * k)), sizeof(double) * n[0]);
+                    reinterpret_cast<const double*>(bc + x * (j + m1 * k)), sizeof(double) * n[0]);
+    }
   }
 }
 
@@ -311,24 +352,18 @@ void PoissonSolver::velocity(const VectorField& omega, VectorField& u) {
   fftw_complex* w0 = m.buf;
   fftw_complex* w1 = m.buf + m.ncplx;
   fftw_complex* w2 = m.buf + 2 * m.ncplx;
-  const int X = int(m.X), M1 = m.M[1], M2 = m.M[2];
-#pragma omp parallel for schedule(static) num_threads(m.nthreads)
-  for (int k = 0; k < M2; ++k) {
-    const int f2 = m.fold[2][k];
-    const double s2 = m.sgn[2][k];
-    for (int j = 0; j < M1; ++j) {
-      const int f1 = m.fold[1][j];
-      const double s1 = m.sgn[1][j];
-      const std::size_t row = std::size_t(X) * (j + std::size_t(M1) * k);
-      const std::size_t g = m.gidx(0, f1, f2);
-      const double* S0 = m.S[0].data() + g;
-      const double* S1 = m.S[1].data() + g;
-      const double* S2 = m.S[2].data() + g;
-      const double* sg0 = m.sgn[0].data();
-      for (int i = 0; i < X; ++i) {
+  const std::size_t plane = m.X * std::size_t(m.M[1]);
+  m.z_pass(3, m.p3, [&](std::size_t p0, int len, const int* ii, const int* jj) {
+    for (int k = 0; k < m.M[2]; ++k) {
+      const int f2 = m.fold[2][k];
+      const double s2 = m.sgn[2][k];
+      for (int c = 0; c < len; ++c) {
         // K = i (s0 S0, s1 S1, s2 S2);  u^ = K x w^
-        const double k0 = sg0[i] * S0[i], k1 = s1 * S1[i], k2 = s2 * S2[i];
-        const std::size_t id = row + i;
+        const int i = ii[c], j = jj[c];
+        const std::size_t g = m.gidx(i, m.fold[1][j], f2);
+        const double k0 = m.sgn[0][i] * m.S[0][g], k1 = m.sgn[1][j] * m.S[1][g],
+                     k2 = s2 * m.S[2][g];
+        const std::size_t id = p0 + c + plane * k;
         const double ar = w0[id][0], ai = w0[id][1];
         const double br = w1[id][0], bi = w1[id][1];
         const double cr = w2[id][0], ci = w2[id][1];
@@ -343,7 +378,7 @@ void PoissonSolver::velocity(const VectorField& omega, VectorField& u) {
         w2[id][1] = zr;
       }
     }
-  }
+  });
   std::vector<double>* out[3] = {&u.c[0], &u.c[1], &u.c[2]};
   m.backward(out, 3, m.p3);
 }
@@ -356,7 +391,7 @@ void PoissonSolver::streamfunction(const VectorField& omega, VectorField& psi) {
   }
   const std::vector<double>* in[3] = {&omega.c[0], &omega.c[1], &omega.c[2]};
   m.forward(in, 3, m.p3);
-  m.multiply_green(3, 1.0);
+  m.multiply_green(3, 1.0);  // (includes the z pass)
   std::vector<double>* out[3] = {&psi.c[0], &psi.c[1], &psi.c[2]};
   m.backward(out, 3, m.p3);
 }
@@ -373,21 +408,22 @@ void PoissonSolver::scalar(const ScalarField& f, ScalarField& phi) {
 }
 
 void PoissonSolver::Impl::multiply_green(int ncomp, double factor) {
-  Impl& m = *this;
-  const int X = int(m.X), M1 = m.M[1], M2 = m.M[2];
-  for (int c = 0; c < ncomp; ++c) {
-    fftw_complex* w = m.buf + c * m.ncplx;
-#pragma omp parallel for schedule(static) num_threads(m.nthreads)
-    for (int k = 0; k < M2; ++k)
-      for (int j = 0; j < M1; ++j) {
-        const double* g = m.G.data() + m.gidx(0, m.fold[1][j], m.fold[2][k]);
-        fftw_complex* row = w + std::size_t(X) * (j + std::size_t(M1) * k);
-        for (int i = 0; i < X; ++i) {
-          row[i][0] *= factor * g[i];
-          row[i][1] *= factor * g[i];
+  const std::size_t plane = X * std::size_t(M[1]);
+  const Plans& p = ncomp == 3 ? p3 : p1;
+  z_pass(ncomp, p, [&](std::size_t p0, int len, const int* ii, const int* jj) {
+    for (int c = 0; c < ncomp; ++c) {
+      fftw_complex* w = buf + c * ncplx;
+      for (int k = 0; k < M[2]; ++k) {
+        const int f2 = fold[2][k];
+        for (int q = 0; q < len; ++q) {
+          const double g = factor * G[gidx(ii[q], fold[1][jj[q]], f2)];
+          fftw_complex& v = w[p0 + q + plane * k];
+          v[0] *= g;
+          v[1] *= g;
         }
       }
-  }
+    }
+  });
 }
 
 }  // namespace flapsim::vpm

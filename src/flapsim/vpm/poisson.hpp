@@ -20,8 +20,11 @@
 // that ik produces on the doubled (non-periodic) domain; along periodic axes it is exactly ik.
 // CurlMethod::Spectral (i k x psi^ on the padded domain) is kept for comparison.
 //
-// Life cycle: the constructor plans the FFTs (FFTW, threads via fftw3_omp) and builds the
-// Green's spectra once; velocity/streamfunction/scalar then allocate nothing. Fields must be
+// Life cycle: the constructor plans the FFTs (FFTW) and builds the Green's spectra once;
+// velocity/streamfunction/scalar then allocate nothing. Threads: OpenMP over z-planes (copy,
+// x and y transforms) and over chunks of (kx, ky) columns (z transform, Green's multiply,
+// inverse z), each running the same single-threaded FFTW plans (cache blocking), so with the
+// Estimate planner results are bit-identical for any thread count. Fields must be
 // sized grid.size() per component (grid.hpp). Not thread-safe: one solve at a time per object.
 // Results are bit-identical for a given thread count and planner (PoissonOptions::planner).
 #pragma once
