@@ -78,15 +78,15 @@ void keys(Schema& s) {
            std::string("data/airfoils/as6092_Re100k_N9.pol,data/airfoils/as6092_Re140k_N9.pol,"
                        "data/airfoils/as6092_Re180k_N9.pol,data/airfoils/as6092_Re250k_N9.pol"),
            {}, "AS6092 XFOIL polars (comma-separated, relative to the repository)");
-  s.real("resolution.h", 0.045, Schema::positive(), "m", "VPM grid spacing");
+  s.real("resolution.h", 0.05, Schema::positive(), "m", "VPM grid spacing");
   s.real("resolution.cfl", 1.0, {0.1, 8}, "", "U0 dt / h (dt rounded to divide the period)");
   s.integer("resolution.line_points", 20, {5, 400}, "lifting-line points per wing");
   s.real("resolution.core_over_h", 2.0, {0.5, 8}, "", "line Biot-Savart core / h");
   s.real("resolution.mb_dt_max", 6.25e-4, Schema::positive(), "s",
          "largest multibody RK4 substep (ibis-gait uses T/400)");
   s.real("domain.front", 0.3, Schema::positive(), "m", "grid ahead of the body");
-  s.real("domain.half_width", 0.95, Schema::positive(), "m", "grid half width (Y)");
-  s.real("domain.half_height", 0.8, Schema::positive(), "m", "grid half height (Z)");
+  s.real("domain.half_width", 0.9, Schema::positive(), "m", "grid half width (Y)");
+  s.real("domain.half_height", 0.75, Schema::positive(), "m", "grid half height (Z)");
   s.real("wake.periods", 1.0, Schema::positive(), "", "wake kept behind the bird, periods");
   s.real("wake.outflow_length", 0.5, Schema::positive(), "m", "outflow zone at the back");
   s.integer("time.periods", 5, {1, 1000}, "flapping periods N");
@@ -270,6 +270,7 @@ struct RunOutcome {
   std::string status_detail;
   int mb_substeps = 0;
   long fallbacks = 0, attempts = 0;
+  double total_mass = 0;  // kg
 };
 
 RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool write,
@@ -288,6 +289,7 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
   out.spp = spp;
   out.mb_substeps = o.mb_substeps;
   out.grid_nodes = bird.flow().grid().size();
+  out.total_mass = bird.bird().model.total_mass();
   io::CsvWriter* csv = nullptr;
   if (write) {
     std::vector<std::string> cols{"t_s",       "t_over_T",  "FX_N",       "FY_N",
@@ -417,7 +419,7 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   const double q = 0.5 * rho * U0 * U0;
   auto& H = ctx.result.headline;
   auto& M = ctx.result.metrics;
-  const double weight = fb::AnatomySpec::ibis().body_mass * p.real("gravity");
+  const double weight = a.total_mass * p.real("gravity");  // body + wings (+ massless feathers)
   H["status"] = a.status == cp::Status::ok        ? "ok"
                 : a.status == cp::Status::tumbled ? "tumbled"
                                                   : "left_domain";

@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""Figures of a coupled run (scenario kind `ibis-fixed`), analogues of the paper's figs. 14 and 4.
+
+Usage: /usr/bin/python3 tools/plot_coupling.py OUTDIR
+
+Reads OUTDIR/timeseries.csv (t_over_T, FX_N, FZ_N, MY_cog_Nm, P_W, ...) and
+OUTDIR/wing_snapshots.json (right wing over the last period: bones, feathers, lifting line and
+its sections), OUTDIR/summary.json (weight, body drag), and writes into OUTDIR/plots/:
+  coupling_forces.png  lifting-line forces over the last period: lift -F_Z against the weight,
+                       thrust F_X against the body drag, M_Y about the CoG, power (cf. fig. 14);
+                       t/T = 0 is mid-downstroke, downstroke shaded
+  coupling_wing.png    the right wing with its lifting line and sections at evenly spaced times
+                       of the last period, top and rear views (cf. fig. 4)
+Frame I: X forward, Y right wing, Z down (drawn with up = -Z). Debian python3-matplotlib (Agg).
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    data = {h: [] for h in header}
+    for r in rows[1:]:
+        if len(r) != len(header):
+            continue
+        for h, v in zip(header, r):
+            data[h].append(float(v))
+    return data
+
+
+def last_period(d):
+    t = d["t_over_T"]
+    if not t:
+        return []
+    n_per = math.floor(t[-1] + 1e-9)
+    return [i for i, x in enumerate(t) if x >= n_per - 1e-9] if n_per >= 1 else list(range(len(t)))
+
+
+def headline(out):
+    try:
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        return {}
+    for key in ("headline", "results"):
+        if key in s and isinstance(s[key], dict):
+            return s[key]
+    return s
+
+
+def plot_forces(out, d):
+    idx = last_period(d)
+    if not idx:
+        return
+    t0 = math.floor(d["t_over_T"][idx[0]] + 1e-9)
+    ph = [d["t_over_T"][i] - t0 for i in idx]
+    h = headline(out)
+    weight = h.get("weight_N", 11.77)
+    drag = h.get("body_drag_N", 0.369)
+    fig, ax = plt.subplots(4, 1, figsize=(7, 9), sharex=True)
+    series = [
+        ([-d["FZ_N"][i] for i in idx], "lift $-F_Z$ (N)", weight, "weight"),
+        ([d["FX_N"][i] for i in idx], "thrust $F_X$ (N)", drag, "body drag"),
+        ([d["MY_cog_Nm"][i] for i in idx], "$M_Y$ about CoG (N m)", None, None),
+        ([d["P_W"][i] for i in idx], "power both wings (W)", None, None),
+    ]
+    for a, (y, lab, ref, reflab) in zip(ax, series):
+        a.plot(ph, y, "b-", label="lifting line")
+        if ref is not None:
+            a.axhline(ref, color="k", ls="--", lw=0.8, label=reflab)
+        a.axhline(0, color="grey", lw=0.5)
+        for lo, hi in ((0.0, 0.25), (0.75, 1.0)):
+            a.axvspan(lo, hi, color="0.9", zorder=0)
+        a.set_ylabel(lab)
+        a.legend(loc="upper right", fontsize=7)
+    ax[-1].set_xlabel("t/T in the last period (0 = mid-downstroke; shaded: downstroke)")
+    fig.suptitle("Ibis, body fixed: lifting-line forces over a period (cf. paper fig. 14)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "plots", "coupling_forces.png"), dpi=120)
+    plt.close(fig)
+
+
+def plot_wing(out):
+    path = os.path.join(out, "wing_snapshots.json")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        snaps = json.load(f)["snapshots"]
+    if not snaps:
+        return
+    n = len(snaps)
+    fig, ax = plt.subplots(2, n, figsize=(2.2 * n, 5), squeeze=False)
+    for j, s in enumerate(snaps):
+        for row, (u, v, ul, vl) in enumerate(((1, 0, "Y (m)", "X (m)"), (1, 2, "Y (m)", "-Z (m)"))):
+            a = ax[row][j]
+            sg = -1 if v == 2 else 1
+
+            def P(p):
+                return p[u], sg * p[v]
+
+            b = [P(p) for p in s["bones"]]
+            a.plot([x for x, _ in b], [y for _, y in b], "b-", lw=2)
+            for r, t in zip(s["feather_roots"], s["feather_tips"]):
+                a.plot([P(r)[0], P(t)[0]], [P(r)[1], P(t)[1]], "b-", lw=0.8)
+            ln = [P(p) for p in s["line"]]
+            a.plot([x for x, _ in ln], [y for _, y in ln], "r.-", lw=1, ms=3)
+            for le, te in zip(s["section_leading"], s["section_trailing"]):
+                a.plot([P(le)[0], P(te)[0]], [P(le)[1], P(te)[1]], "g-", lw=0.5)
+            a.set_aspect("equal")
+            a.set_xlim(-0.05, 0.75)
+            a.set_ylim(-0.6, 0.3) if row == 0 else a.set_ylim(-0.65, 0.65)
+            a.tick_params(labelsize=6)
+            if j == 0:
+                a.set_ylabel(vl, fontsize=7)
+            a.set_xlabel(ul, fontsize=7)
+            if row == 0:
+                a.set_title("t/T = %.2f" % (s["t_over_T"] % 1.0), fontsize=8)
+    fig.suptitle("Right wing, lifting line (red) and its sections (green): top and rear (cf. fig. 4)",
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "plots", "coupling_wing.png"), dpi=120)
+    plt.close(fig)
+
+
+def main():
+    out = sys.argv[1]
+    os.makedirs(os.path.join(out, "plots"), exist_ok=True)
+    ts = os.path.join(out, "timeseries.csv")
+    if os.path.exists(ts):
+        plot_forces(out, read_csv(ts))
+    plot_wing(out)
+
+
+if __name__ == "__main__":
+    main()
