@@ -271,6 +271,8 @@ struct RunOutcome {
   int mb_substeps = 0;
   long fallbacks = 0, attempts = 0;
   double total_mass = 0;  // kg
+  double max_residual = 0;
+  long unconverged = 0;
 };
 
 RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool write,
@@ -298,9 +300,9 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
     for (const char* sd : {"right", "left"})
       for (int j = 0; j < fb::kWingJoints; ++j)
         cols.push_back(std::string("tau_") + sd + "_" + fb::wing_joint_name(j) + "_Nm");
-    for (const char* n :
-         {"P_right_W", "P_left_W", "P_W", "newton_iterations", "converged", "extraction_iterations",
-          "extraction_attempts", "extraction_fallbacks", "particles", "lcfl"})
+    for (const char* n : {"P_right_W", "P_left_W", "P_W", "newton_iterations", "newton_residual",
+                          "converged", "extraction_iterations", "extraction_attempts",
+                          "extraction_fallbacks", "particles", "lcfl"})
       cols.push_back(n);
     csv = &ctx.out.timeseries(cols);
   }
@@ -325,6 +327,8 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
       out.drag_body = r.drag_body.norm();
     }
     out.converged = out.converged && r.converged;
+    out.max_residual = std::max(out.max_residual, r.newton_residual);
+    out.unconverged += r.converged ? 0 : 1;
     out.fallbacks += r.extraction_fallbacks;
     out.attempts += r.extraction_attempts;
     out.polar_extended += r.polar_extended;
@@ -358,9 +362,9 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
       for (int sd = 0; sd < 2; ++sd)
         for (int j = 0; j < fb::kWingJoints; ++j) row.push_back(r.tau[sd][j]);
       row.insert(row.end(), {r.power_wing[0], r.power_wing[1], r.power, double(r.newton_iterations),
-                             r.converged ? 1.0 : 0.0, double(r.extraction_iterations),
-                             double(r.extraction_attempts), double(r.extraction_fallbacks),
-                             double(r.particles), dg.lcfl});
+                             r.newton_residual, r.converged ? 1.0 : 0.0,
+                             double(r.extraction_iterations), double(r.extraction_attempts),
+                             double(r.extraction_fallbacks), double(r.particles), dg.lcfl});
       csv->row(row);
       if (vtk_every > 0 && i % vtk_every == 0) {
         ctx.out.poly("lines", i, r.t, lines_poly(bird));
@@ -434,6 +438,8 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   M["period_means"] = per;
   M["times"] = times_json(a);
   M["all_newton_converged"] = a.converged;
+  M["newton_unconverged_steps"] = a.unconverged;
+  M["newton_max_residual_rel"] = a.max_residual;
   M["polar_extended_points"] = a.polar_extended;
   M["vpm_cfl_violations"] = a.cfl_violations;
   M["mb_substeps"] = a.mb_substeps;

@@ -151,6 +151,7 @@ const StepReport& CoupledBird::step() {
   const ll::StepReport sr = ll::solve_step(lines_, u_flow, o_.line, dt);
   r_.newton_iterations = sr.iterations;
   r_.converged = sr.converged;
+  r_.newton_residual = sr.residual;
   for (int side = 0; side < 2; ++side) {
     const ll::LineResult& R = lines_[side].result;
     r_.force_wing[side] = R.force;

@@ -95,6 +95,7 @@ struct StepReport {
   std::array<double, 2> power_wing{};  ///< W, sum tau qd of the 6 joints (+twist work)
   double power = 0;                    ///< W, both wings
   int newton_iterations = 0;
+  double newton_residual = 0;  ///< final max|Gamma_KJ - Gamma| / max|Gamma_KJ|
   bool converged = true;
   int extraction_iterations = 0;
   int extraction_attempts = 0;   ///< both wings (2 = both converged at the first try)
