@@ -93,6 +93,19 @@ TEST(CoupledStep, BodyDragAt15msIsThePapers) {
   EXPECT_NEAR(r.drag_body.z(), 0.0, 1e-15);
 }
 
+// A bird outside the flow grid (here: held 0.7 m below the origin, the grid ends at 0.9 m and
+// the margin is 3h = 0.3 m) is reported, not crashed on: status left_domain, nothing advanced.
+TEST(CoupledStep, BirdOutsideTheGridIsReportedNotThrown) {
+  CouplingOptions o = tiny_options();
+  o.bird.body_lock[fb::kBodyZ] = 0.7;
+  CoupledBird c(o);
+  StepReport r;
+  ASSERT_NO_THROW(r = c.step());
+  EXPECT_EQ(r.status, Status::left_domain);
+  EXPECT_NE(r.status_detail.find("step 0"), std::string::npos);
+  EXPECT_EQ(c.steps(), 0);
+}
+
 // Real bird, many poses over a period (gait only, feathers settled at t = 0 and held): the
 // extracted line is orthogonal to the chord and at the quarter chord at every point.
 TEST(WingGeometry, ExtractionInvariantsOverAPeriodOfTheRealBird) {
