@@ -300,9 +300,9 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
     for (const char* sd : {"right", "left"})
       for (int j = 0; j < fb::kWingJoints; ++j)
         cols.push_back(std::string("tau_") + sd + "_" + fb::wing_joint_name(j) + "_Nm");
-    for (const char* n : {"P_right_W", "P_left_W", "P_W", "newton_iterations", "newton_residual",
-                          "converged", "extraction_iterations", "extraction_attempts",
-                          "extraction_fallbacks", "particles", "lcfl"})
+    for (const char* n : {"P_right_W", "P_left_W", "P_W", "P_aero_W", "newton_iterations",
+                          "newton_residual", "converged", "extraction_iterations",
+                          "extraction_attempts", "extraction_fallbacks", "particles", "lcfl"})
       cols.push_back(n);
     csv = &ctx.out.timeseries(cols);
   }
@@ -361,10 +361,11 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
                               r.drag_body.norm()};
       for (int sd = 0; sd < 2; ++sd)
         for (int j = 0; j < fb::kWingJoints; ++j) row.push_back(r.tau[sd][j]);
-      row.insert(row.end(), {r.power_wing[0], r.power_wing[1], r.power, double(r.newton_iterations),
-                             r.newton_residual, r.converged ? 1.0 : 0.0,
-                             double(r.extraction_iterations), double(r.extraction_attempts),
-                             double(r.extraction_fallbacks), double(r.particles), dg.lcfl});
+      row.insert(row.end(),
+                 {r.power_wing[0], r.power_wing[1], r.power, r.power_aero,
+                  double(r.newton_iterations), r.newton_residual, r.converged ? 1.0 : 0.0,
+                  double(r.extraction_iterations), double(r.extraction_attempts),
+                  double(r.extraction_fallbacks), double(r.particles), dg.lcfl});
       csv->row(row);
       if (vtk_every > 0 && i % vtk_every == 0) {
         ctx.out.poly("lines", i, r.t, lines_poly(bird));

@@ -158,6 +158,8 @@ const StepReport& CoupledBird::step() {
     r_.force_line += R.force;
     r_.moment_cog += R.moment;
     r_.polar_extended += R.polar_extended;
+    for (std::size_t k = 0; k < R.points.size(); ++k)
+      r_.power_aero -= R.points[k].force.dot(lines_[side].geometry[k].v);
   }
   lap(t0, times_.circulation);
 

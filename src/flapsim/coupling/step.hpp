@@ -94,6 +94,7 @@ struct StepReport {
   std::array<std::array<double, bird::kWingJoints>, 2> tau{};  ///< N m, [side][joint]
   std::array<double, 2> power_wing{};  ///< W, sum tau qd of the 6 joints (+twist work)
   double power = 0;                    ///< W, both wings
+  double power_aero = 0;  ///< W, -sum F_k . v_k over the line points (work done on the air)
   int newton_iterations = 0;
   double newton_residual = 0;  ///< final max|Gamma_KJ - Gamma| / max|Gamma_KJ|
   bool converged = true;
