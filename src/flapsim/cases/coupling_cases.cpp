@@ -29,6 +29,7 @@
 #include "flapsim/liftingline/line.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/polar/tabulated.hpp"
+#include "flapsim/cases/common.hpp"
 #include "flapsim/scenario/kind.hpp"
 #include "flapsim/vpm/solver.hpp"
 
@@ -40,24 +41,6 @@ namespace cp = flapsim::coupling;
 namespace fs = std::filesystem;
 using scenario::Params;
 using scenario::Schema;
-
-std::string source_path(const std::string& p) {
-  const fs::path src = fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
-  if (fs::exists(src / p)) return (src / p).string();
-  return p;
-}
-
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
 
 void keys(Schema& s) {
   s.real("flow.speed", 15.0, Schema::positive(), "m/s", "flight speed U0 (section 3)");
@@ -123,7 +106,7 @@ cp::CouplingOptions options_from(const Params& p, double h) {
   o.line_points = static_cast<int>(p.integer("resolution.line_points"));
   o.drag = {p.real("body.cd"), p.real("body.frontal_area")};
   std::vector<std::string> files;
-  for (const auto& f : split_commas(p.string("polar.files"))) files.push_back(source_path(f));
+  for (const auto& f : split_commas(p.string("polar.files"))) files.push_back(data_path(f));
   if (files.empty()) throw InputError(p.where("polar.files"), "no polar files listed");
   o.polar = std::make_shared<polar::TabulatedPolar>(polar::load_tabulated_polar(files));
   const double core = p.real("resolution.core_over_h");

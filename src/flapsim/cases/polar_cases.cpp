@@ -22,6 +22,7 @@
 #include "flapsim/io/output.hpp"
 #include "flapsim/polar/tabulated.hpp"
 #include "flapsim/polar/thin_airfoil.hpp"
+#include "flapsim/cases/common.hpp"
 #include "flapsim/scenario/kind.hpp"
 
 namespace flapsim::cases {
@@ -30,29 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using scenario::Params;
 using scenario::Schema;
-
-/// A relative path is looked up in the working directory, then $FLAPSIM_HOME, then the source
-/// tree this file was compiled from.
-std::string data_path(const std::string& p) {
-  if (fs::path(p).is_absolute() || fs::exists(p)) return p;
-  if (const char* h = std::getenv("FLAPSIM_HOME"))
-    if (fs::exists(fs::path(h) / p)) return (fs::path(h) / p).string();
-  const fs::path src = fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
-  if (fs::exists(src / p)) return (src / p).string();
-  return p;
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
 
 struct Malformed {
   const char* file;
@@ -77,7 +55,7 @@ const Malformed kMalformed[] = {
 
 void run_polar(const Params& prm, scenario::RunContext& ctx) {
   std::vector<std::string> files;
-  for (const auto& f : split_list(prm.string("polar.files"))) files.push_back(data_path(f));
+  for (const auto& f : split_commas(prm.string("polar.files"))) files.push_back(data_path(f));
   if (files.empty()) throw InputError(prm.where("polar.files"), "no polar files listed");
   polar::FlatPlateExtension ext;
   ext.blend = prm.real("polar.blend") * kDegToRad;
