@@ -592,5 +592,6 @@ void VpmSolver::reproject_now() {
 
 Vec3 VpmSolver::total_dropped() const { return impl_->tot_dropped; }
 Vec3 VpmSolver::total_outflow_removed() const { return impl_->tot_outflow; }
+Vec3 VpmSolver::total_boundary_lost() const { return impl_->tot_lost; }
 
 }  // namespace flapsim::vpm

@@ -105,6 +105,8 @@ class VpmSolver {
   /// Totals since construction: dropped by remeshing, removed by the outflow, lost at edges.
   Vec3 total_dropped() const;
   Vec3 total_outflow_removed() const;
+  /// int omega dV (m^3/s) of the particles removed on leaving an unbounded edge of the grid.
+  Vec3 total_boundary_lost() const;
 
  private:
   struct Impl;
