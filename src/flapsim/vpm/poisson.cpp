@@ -66,7 +66,8 @@ struct PoissonSolver::Impl {
   int nthreads = 1;
   std::array<int, 3> n{}, M{}, F{};
   std::array<bool, 3> unb{};
-  std::size_t X = 0, ncplx = 0;          // complex length along x; complex values per component
+  std::size_t X = 0, ncplx = 0;  // complex length along x; complex values per component
+  std::size_t P = 0;  // stride between z-planes (complex values): X * M1 + padding (see ctor)
   fftw_complex* buf = nullptr;           // 3 * ncplx
   std::vector<double> G;                 // folded Green's spectrum (scale included)
   std::array<std::vector<double>, 3> S;  // folded |d/dx_d G| spectra (scale included)
@@ -106,7 +107,14 @@ PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt
     }
   }
   X = std::size_t(F[0]);
-  ncplx = X * std::size_t(M[1]) * std::size_t(M[2]);
+  // The z transforms run down columns with stride P. With P = X * M1 and M1 a power of two,
+  // the P * 16 bytes stride is a multiple of 4 KiB, so every element of a column maps to the
+  // same cache set and the z pass thrashes the caches (a 128^3 solve took 5x longer than with
+  // FFTW_MEASURE plans, which buffer). One cache line of padding per plane spreads them.
+  P = X * std::size_t(M[1]);
+  if ((P * sizeof(fftw_complex)) % 4096 < 256) P += 4;
+  ncplx = P * std::size_t(M[2]);
+  if ((ncplx * sizeof(fftw_complex)) % 4096 < 256) ncplx += 4;
   nthreads = o.threads > 0 ? o.threads : omp_get_max_threads();
   buf = fftw_alloc_complex(3 * ncplx);
   FLAPSIM_CHECK(buf != nullptr, "PoissonSolver: out of memory for the FFT buffer");
@@ -150,7 +158,8 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     p.by = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
   }
   {  // z: chunks of kZChunk columns (single-threaded plans, executed by the OpenMP threads)
-    fftw_iodim dim{m2, x * m1, x * m1};
+    const int ps = int(P);
+    fftw_iodim dim{m2, ps, ps};
     const int columns = x * m1, rem = columns % kZChunk;
     fftw_iodim hm[2] = {{std::min(kZChunk, columns), 1, 1}, {ncomp, nc, nc}};
     p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
@@ -262,19 +271,19 @@ void PoissonSolver::Impl::build_green() {
 }
 
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
-  const std::size_t x = X, m1 = M[1], plane = X * std::size_t(M[1]);
+  const std::size_t x = X, m1 = M[1], plane = P;
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (int k = 0; k < n[2]; ++k) {  // (the z padding is zeroed chunk by chunk in z_pass)
     for (int c = 0; c < ncomp; ++c) {
       fftw_complex* b = buf + c * ncplx;
       const double* src = in[c]->data();
       for (int j = 0; j < n[1]; ++j) {
-        double* line = reinterpret_cast<double*>(b + x * (j + m1 * k));
+        double* line = reinterpret_cast<double*>(b + x * j + plane * k);
         std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n[0]);
         std::memset(line + n[0], 0, sizeof(double) * (2 * x - n[0]));
       }
       if (m1 > std::size_t(n[1]))  // y padding
-        std::memset(b + x * (n[1] + m1 * k), 0, sizeof(fftw_complex) * x * (m1 - n[1]));
+        std::memset(b + x * n[1] + plane * k, 0, sizeof(fftw_complex) * x * (m1 - n[1]));
     }
     fftw_complex* b = buf + plane * k;
     fftw_execute_dft_r2c(p.fx, reinterpret_cast<double*>(b), b);
@@ -287,8 +296,8 @@ void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncom
 // OpenMP schedule, results independent of the thread count.
 template <class Mul>
 void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
-  const std::size_t x = X, plane = X * std::size_t(M[1]);
-  const long columns = long(plane), chunks = (columns + kZChunk - 1) / kZChunk;
+  const std::size_t x = X, plane = P;
+  const long columns = long(X * std::size_t(M[1])), chunks = (columns + kZChunk - 1) / kZChunk;
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (long q = 0; q < chunks; ++q) {
     const std::size_t p0 = std::size_t(q) * kZChunk;
@@ -310,7 +319,7 @@ void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
 }
 
 void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, const Plans& p) {
-  const std::size_t x = X, m1 = M[1], plane = X * std::size_t(M[1]);
+  const std::size_t x = X, plane = P;
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (int k = 0; k < n[2]; ++k) {
     fftw_complex* b = buf + plane * k;
@@ -321,7 +330,7 @@ void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, c
       double* dst = out[c]->data();
       for (int j = 0; j < n[1]; ++j)
         std::memcpy(dst + grid.index(0, j, k),
-                    reinterpret_cast<const double*>(bc + x * (j + m1 * k)), sizeof(double) * n[0]);
+                    reinterpret_cast<const double*>(bc + x * j + plane * k), sizeof(double) * n[0]);
     }
   }
 }
@@ -352,7 +361,7 @@ void PoissonSolver::velocity(const VectorField& omega, VectorField& u) {
   fftw_complex* w0 = m.buf;
   fftw_complex* w1 = m.buf + m.ncplx;
   fftw_complex* w2 = m.buf + 2 * m.ncplx;
-  const std::size_t plane = m.X * std::size_t(m.M[1]);
+  const std::size_t plane = m.P;
   m.z_pass(3, m.p3, [&](std::size_t p0, int len, const int* ii, const int* jj) {
     for (int k = 0; k < m.M[2]; ++k) {
       const int f2 = m.fold[2][k];
@@ -408,7 +417,7 @@ void PoissonSolver::scalar(const ScalarField& f, ScalarField& phi) {
 }
 
 void PoissonSolver::Impl::multiply_green(int ncomp, double factor) {
-  const std::size_t plane = X * std::size_t(M[1]);
+  const std::size_t plane = P;
   const Plans& p = ncomp == 3 ? p3 : p1;
   z_pass(ncomp, p, [&](std::size_t p0, int len, const int* ii, const int* jj) {
     for (int c = 0; c < ncomp; ++c) {
