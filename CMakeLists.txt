@@ -53,7 +53,7 @@ enable_testing()
 include(GoogleTest)
 
 # Modules in dependency order; a module is built when its folder has a CMakeLists.txt.
-set(FLAPSIM_MODULES core io scenario multibody vpm polar geometry liftingline bird control coupling cases app)
+set(FLAPSIM_MODULES core io scenario multibody vpm polar geometry liftingline bird control wake coupling cases app)
 # While several modules are being written at once, a developer can configure only some of them:
 #   cmake -B build/x -DFLAPSIM_ONLY="core;io;scenario;vpm"   (tests and benches follow)
 set(FLAPSIM_ONLY "" CACHE STRING "if not empty: build only these modules (semicolon list)")

@@ -23,9 +23,10 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"liftingline", {"polar", "geometry", "core"}},
     {"bird", {"multibody", "geometry", "core"}},
     {"control", {"core"}},
-    {"coupling", {"bird", "liftingline", "vpm", "multibody", "control", "polar", "geometry", "io", "core"}},
+    {"wake", {"vpm", "core"}},
+    {"coupling", {"bird", "liftingline", "vpm", "multibody", "control", "wake", "polar", "geometry", "io", "core"}},
     // Scenario kinds glue everything together for `flapsim run` / `validate`.
-    {"cases", {"scenario", "io", "coupling", "bird", "liftingline", "vpm", "multibody", "control",
+    {"cases", {"scenario", "io", "coupling", "bird", "liftingline", "vpm", "multibody", "control", "wake",
                "polar", "geometry", "core"}},
     {"app", {"scenario", "io", "core"}},
 };
