@@ -1,23 +1,34 @@
 // Benchmark of the VPM solver (issue 4): wall time of one full RK3 step (3 stages: P2M, Poisson
 // velocity solve, stretching/diffusion, M2P, update; then remeshing and the solve of the new
-// wake) and, in the same run as its baseline, of one 3-component unbounded Poisson velocity
-// solve, on 64^3 and 128^3 grids holding vorticity everywhere, 1 and 2 threads. Reported: time
-// per grid point and the process's peak resident memory (VmHWM). Target: step <= 4x three
-// solves; memory < 2 GiB at 128^3.
+// wake) against its baseline, one 3-component unbounded Poisson velocity solve, on 64^3 and
+// 128^3 grids holding vorticity everywhere, 1 and 2 threads. Reported: time per grid point and
+// the process's peak resident memory (VmHWM). Target: step <= 4x three solves; memory < 2 GiB
+// at 128^3.
+//
+// The baseline is exactly the solve a step performs: the VpmSolver's own PoissonSolver object
+// (VpmSolver::poisson_solver(): same plans, Green's spectra, threads and grid) applied to the
+// solver's current nodal vorticity, warm (after warm-up steps), over several iterations.
+// BM_Rk3Step also times three such solves after every step (outside the step's timing) and
+// reports the ratio step / (3 solves) of the same iterations (counter step_per_3solves), so the
+// ratio is measured under the same load as the step.
 //
 // The step is measured in the steady regime (the previous step's final solve is reused by the
 // next first stage, as in a run), after warm-up steps; the small dt keeps the state close to
 // the initial one. Reprojection (every 20 steps) is switched off so that every iteration does
-// the same work; its cost is one extra solve pair (see docs/performance/vpm.md).
+// the same work; its cost is three extra solves every 20 steps (docs/performance/vpm.md).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <string>
 
+#include "flapsim/vpm/interp.hpp"
 #include "flapsim/vpm/poisson.hpp"
 #include "flapsim/vpm/solver.hpp"
+#include "flapsim/vpm/stencil.hpp"
 
 using namespace flapsim;
 using namespace flapsim::vpm;
@@ -40,8 +51,7 @@ Grid cube(int n) {
   return g;
 }
 
-// A smooth solenoidal vorticity field filling the whole box: omega = curl A with
-// A = (sin 2pi y sin 2pi z, sin 2pi z sin 2pi x, sin 2pi x sin 2pi y) * (1 + x y z).
+// A smooth vorticity field filling the whole box (every node carries a particle).
 VectorField everywhere(const Grid& g) {
   VectorField w = make_vector_field(g);
   const double k = 2 * kPi;
@@ -57,6 +67,23 @@ VectorField everywhere(const Grid& g) {
   return w;
 }
 
+constexpr double kDt = 1e-4;  // s; dt max|grad u| ~ 3e-3: the state hardly changes
+
+// A VpmSolver in the steady regime: vorticity everywhere, two warm-up steps (the boundary
+// layer of particles whose support leaves the grid goes in the first one).
+std::unique_ptr<VpmSolver> warm_solver(int n, int threads) {
+  omp_set_num_threads(threads);
+  VpmOptions o;
+  o.grid = cube(n);
+  o.nu = 1e-3;
+  o.reproject = false;
+  auto s = std::make_unique<VpmSolver>(o);
+  s->add_vorticity_field(everywhere(o.grid));
+  s->step(kDt);
+  s->step(kDt);
+  return s;
+}
+
 void set_counters(benchmark::State& state, int n) {
   const double points = double(n) * n * n;
   state.counters["points"] = points;
@@ -67,16 +94,10 @@ void set_counters(benchmark::State& state, int n) {
 
 void BM_PoissonVelocity(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
-  const Grid g = cube(n);
-  VpmOptions vo;  // the solver's own Poisson settings
-  PoissonOptions po;
-  po.kernel = vo.green;
-  po.eps_over_h = vo.eps_over_h;
-  po.planner = vo.planner;
-  PoissonSolver ps(g, po);
-  const VectorField w = everywhere(g);
-  VectorField u = make_vector_field(g);
+  auto s = warm_solver(n, static_cast<int>(state.range(1)));
+  PoissonSolver& ps = s->poisson_solver();
+  const VectorField& w = s->vorticity();
+  VectorField u = make_vector_field(s->grid());
   ps.velocity(w, u);  // warm-up
   for (auto _ : state) {
     ps.velocity(w, u);
@@ -86,39 +107,105 @@ void BM_PoissonVelocity(benchmark::State& state) {
 }
 
 void BM_Rk3Step(benchmark::State& state) {
+  using clock = std::chrono::steady_clock;
   const int n = static_cast<int>(state.range(0));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
-  VpmOptions o;
-  o.grid = cube(n);
-  o.nu = 1e-3;
-  o.reproject = false;
-  VpmSolver s(o);
-  s.add_vorticity_field(everywhere(o.grid));
-  const double dt = 1e-4;
-  s.step(dt);  // warm-up: the boundary layer of particles leaves in the first step
-  s.step(dt);
+  auto s = warm_solver(n, static_cast<int>(state.range(1)));
+  VectorField u = make_vector_field(s->grid());
+  double step_s = 0.0, solves_s = 0.0;
   for (auto _ : state) {
-    const Diagnostics& d = s.step(dt);
+    const auto t0 = clock::now();
+    const Diagnostics& d = s->step(kDt);
     benchmark::DoNotOptimize(d.enstrophy);
+    const auto t1 = clock::now();
+    state.PauseTiming();
+    const VectorField& w = s->vorticity();
+    const auto t2 = clock::now();
+    for (int r = 0; r < 3; ++r) s->poisson_solver().velocity(w, u);
+    const auto t3 = clock::now();
+    benchmark::DoNotOptimize(u.c[0].data());
+    step_s += std::chrono::duration<double>(t1 - t0).count();
+    solves_s += std::chrono::duration<double>(t3 - t2).count();
+    state.ResumeTiming();
   }
-  state.counters["particles"] = double(s.particles().size());
+  state.counters["particles"] = double(s->particles().size());
+  state.counters["solve_ms"] = 1e3 * solves_s / (3.0 * double(state.iterations()));
+  state.counters["step_per_3solves"] = step_s / solves_s;
   set_counters(state, n);
 }
 
+// The parts of a step, each on its own (for the breakdown in docs/performance/vpm.md): the
+// particles of a warm solver displaced by a fraction of a cell, as at an RK stage.
+enum class Part { P2M, M2P6, Stretching };
+
+void BM_StepPart(benchmark::State& state, Part part) {
+  const int n = static_cast<int>(state.range(0));
+  auto s = warm_solver(n, static_cast<int>(state.range(1)));
+  const Grid& g = s->grid();
+  Particles p = s->particles();
+  for (std::size_t q = 0; q < p.size(); ++q)
+    for (int a = 0; a < 3; ++a) p.x[a][q] += 0.01 * g.h * std::sin(double(q % 97) + a);
+  Interpolator ip(g, {false, false, false}, Kernel::M4p);
+  Stencils st(g, {false, false, false});
+  VectorField w = make_vector_field(g), u = make_vector_field(g), rhs = make_vector_field(g);
+  ip.p2m(p, w);
+  s->poisson_solver().velocity(w, u);
+  std::vector<double> f6;
+  st.stretching_diffusion_interleaved(u, w, 1e-3, f6);
+  std::array<std::vector<double>, 6> out;
+  for (auto& o : out) o.resize(p.size());
+  for (auto _ : state) {
+    switch (part) {
+      case Part::P2M:
+        ip.p2m(p, w);
+        break;
+      case Part::M2P6:  // velocity and rhs, interleaved (as in a stage)
+        ip.m2p_interleaved(f6.data(), 6, {p.x[0].data(), p.x[1].data(), p.x[2].data()}, p.size(),
+                           {out[0].data(), out[1].data(), out[2].data(), out[3].data(),
+                            out[4].data(), out[5].data()});
+        break;
+      case Part::Stretching:
+        benchmark::DoNotOptimize(st.stretching_diffusion_interleaved(u, w, 1e-3, f6));
+        break;
+    }
+    benchmark::ClobberMemory();
+  }
+  set_counters(state, n);
+}
+void BM_P2M(benchmark::State& s) { BM_StepPart(s, Part::P2M); }
+void BM_M2P6(benchmark::State& s) { BM_StepPart(s, Part::M2P6); }
+void BM_Stretching(benchmark::State& s) { BM_StepPart(s, Part::Stretching); }
+
 }  // namespace
 
+BENCHMARK(BM_P2M)->ArgsProduct({{64, 128}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_M2P6)->ArgsProduct({{64, 128}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Stretching)
+    ->ArgsProduct({{64, 128}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// Several warm iterations each (a 128^3 step takes seconds).
 BENCHMARK(BM_PoissonVelocity)
     ->Args({64, 1})
     ->Args({64, 2})
+    ->Iterations(20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PoissonVelocity)
     ->Args({128, 1})
     ->Args({128, 2})
+    ->Iterations(6)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Rk3Step)
     ->Args({64, 1})
     ->Args({64, 2})
+    ->Iterations(8)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_Rk3Step)
     ->Args({128, 1})
     ->Args({128, 2})
+    ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_MAIN();

@@ -66,72 +66,111 @@ inline void point_stencil(Kernel kernel, const Grid& g, const std::array<bool, 3
   }
 }
 
-// 1-D weights of a point whose stencil lies inside the grid: first node and M weights.
+// 1-D stencil of a point at grid coordinate s for the M-node kernel: first node i0 and the M
+// weights. Returns false when the stencil leaves the nodes [0, n) (callers then take the general
+// path, which wraps or clips). M4' is evaluated as its four cubic pieces in t = s - floor(s),
+// branch-free: W(1+t), W(t), W(1-t), W(2-t) (kernels.hpp; equal to m4p() to round-off).
 template <int M>
-inline int weights1(Kernel kernel, double s, double* w) {
-  const Stencil1 st = stencil1(kernel, s);
-  for (int a = 0; a < M; ++a) w[a] = st.w[a];
-  return st.i0;
-}
-
-// True when the point's whole stencil is inside the grid without wrapping.
-template <int M>
-inline bool interior(const Grid& g, const double* s) {
-  for (int a = 0; a < 3; ++a) {
-    const double i0 = std::floor(s[a]) - (M / 2 - 1);
-    if (!(i0 >= 0 && i0 + M - 1 <= g.n[a] - 1)) return false;
+inline bool axis_stencil(Kernel kernel, double s, int n, int& i0, double* w) {
+  const double fl = std::floor(s);
+  if (!(fl - (M / 2 - 1) >= 0.0 && fl + M / 2 <= n - 1)) return false;  // also rejects NaN
+  i0 = static_cast<int>(fl) - (M / 2 - 1);
+  if constexpr (M == 4) {
+    const double t = s - fl, u = 1.0 - t;
+    w[0] = -0.5 * t * u * u;
+    w[1] = 1.0 + t * t * (1.5 * t - 2.5);
+    w[2] = 1.0 + u * u * (1.5 * u - 2.5);
+    w[3] = -0.5 * t * t * u;
+  } else {
+    const Stencil1 st = stencil1(kernel, s);
+    for (int a = 0; a < M; ++a) w[a] = st.w[a];
   }
   return true;
 }
 
+// Offsets (in nodes) of the M x M x-rows of a stencil from its first node, row r = jj + M kk.
 template <int M>
-inline void gather_interior(Kernel kernel, const Grid& g, const double* s,
-                            const std::vector<const double*>& fields, double* acc) {
-  double wx[M], wy[M], wz[M];
-  const int i0 = weights1<M>(kernel, s[0], wx), j0 = weights1<M>(kernel, s[1], wy),
-            k0 = weights1<M>(kernel, s[2], wz);
-  const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
-  const std::size_t base = std::size_t(i0) + n0 * std::size_t(j0) + n01 * std::size_t(k0);
-  const int nf = static_cast<int>(fields.size());
-  for (int f = 0; f < nf; ++f) {
-    const double* fv = fields[f] + base;
+struct RowOffsets {
+  std::size_t off[M * M];
+  explicit RowOffsets(const Grid& g) {
+    const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
+    for (int kk = 0; kk < M; ++kk)
+      for (int jj = 0; jj < M; ++jj) off[jj + M * kk] = n01 * kk + n0 * jj;
+  }
+};
+
+// Interior stencil of a point (whole stencil inside the grid, no wrap): first node index and
+// the 1-D weights per axis. Returns false otherwise.
+template <int M>
+struct PointStencil {
+  std::size_t base;
+  double wx[M], wyz[M * M];
+  bool set(Kernel kernel, const Grid& g, const double* s) {
+    int i0, j0, k0;
+    double wy[M], wz[M];
+    if (!axis_stencil<M>(kernel, s[0], g.n[0], i0, wx) ||
+        !axis_stencil<M>(kernel, s[1], g.n[1], j0, wy) ||
+        !axis_stencil<M>(kernel, s[2], g.n[2], k0, wz))
+      return false;
+    for (int kk = 0; kk < M; ++kk)
+      for (int jj = 0; jj < M; ++jj) wyz[jj + M * kk] = wy[jj] * wz[kk];
+    base = g.index(i0, j0, k0);
+    return true;
+  }
+};
+
+// acc[f] = sum over the stencil of W f (NF > 0: compile-time field count; NF = 0: nf fields).
+template <int M, int NF>
+inline void gather_interior(const PointStencil<M>& ps, const RowOffsets<M>& rows,
+                            const double* const* fields, int nf, double* acc) {
+  const int nfr = NF > 0 ? NF : nf;
+  for (int f = 0; f < nfr; ++f) {
+    const double* fv = fields[f] + ps.base;
     double a = 0.0;
-    for (int kk = 0; kk < M; ++kk) {
-      double b = 0.0;
-      for (int jj = 0; jj < M; ++jj) {
-        const double* row = fv + n01 * kk + n0 * jj;
-        double c = 0.0;
-        for (int ii = 0; ii < M; ++ii) c += wx[ii] * row[ii];
-        b += wy[jj] * c;
-      }
-      a += wz[kk] * b;
+    for (int r = 0; r < M * M; ++r) {
+      const double* row = fv + rows.off[r];
+      double c = 0.0;
+      for (int ii = 0; ii < M; ++ii) c += ps.wx[ii] * row[ii];
+      a += ps.wyz[r] * c;
     }
     acc[f] = a;
   }
 }
 
+// Interleaved fields: acc[c] = sum over the stencil of W f[nf node + c].
+template <int M, int NF>
+inline void gather_interleaved(const PointStencil<M>& ps, const RowOffsets<M>& rows,
+                               const double* f, int nf, double* acc) {
+  const int nfr = NF > 0 ? NF : nf;
+  double a[16];
+  for (int c = 0; c < nfr; ++c) a[c] = 0.0;
+  for (int r = 0; r < M * M; ++r) {
+    const double* row = f + std::size_t(nfr) * (ps.base + rows.off[r]);
+    double t[16];
+    for (int c = 0; c < nfr; ++c) t[c] = 0.0;
+    for (int ii = 0; ii < M; ++ii)
+      for (int c = 0; c < nfr; ++c) t[c] += ps.wx[ii] * row[nfr * ii + c];
+    for (int c = 0; c < nfr; ++c) a[c] += ps.wyz[r] * t[c];
+  }
+  for (int c = 0; c < nfr; ++c) acc[c] = a[c];
+}
+
 template <int M>
-inline void scatter_interior(Kernel kernel, const Grid& g, const double* s, const double* a,
-                             double* o0, double* o1, double* o2) {
-  double wx[M], wy[M], wz[M];
-  const int i0 = weights1<M>(kernel, s[0], wx), j0 = weights1<M>(kernel, s[1], wy),
-            k0 = weights1<M>(kernel, s[2], wz);
-  const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
-  const std::size_t base = std::size_t(i0) + n0 * std::size_t(j0) + n01 * std::size_t(k0);
-  for (int kk = 0; kk < M; ++kk)
-    for (int jj = 0; jj < M; ++jj) {
-      const double wyz = wy[jj] * wz[kk];
-      const double b0 = a[0] * wyz, b1 = a[1] * wyz, b2 = a[2] * wyz;
-      const std::size_t row = base + n01 * kk + n0 * jj;
-      double* r0 = o0 + row;
-      double* r1 = o1 + row;
-      double* r2 = o2 + row;
-      for (int ii = 0; ii < M; ++ii) {
-        r0[ii] += wx[ii] * b0;
-        r1[ii] += wx[ii] * b1;
-        r2[ii] += wx[ii] * b2;
-      }
+inline void scatter_interior(const PointStencil<M>& ps, const RowOffsets<M>& rows, const double* a,
+                             double* __restrict o0, double* __restrict o1, double* __restrict o2) {
+  for (int r = 0; r < M * M; ++r) {
+    const double wyz = ps.wyz[r];
+    const double b0 = a[0] * wyz, b1 = a[1] * wyz, b2 = a[2] * wyz;
+    const std::size_t row = ps.base + rows.off[r];
+    double* __restrict r0 = o0 + row;
+    double* __restrict r1 = o1 + row;
+    double* __restrict r2 = o2 + row;
+    for (int ii = 0; ii < M; ++ii) {
+      r0[ii] += ps.wx[ii] * b0;
+      r1[ii] += ps.wx[ii] * b1;
+      r2[ii] += ps.wx[ii] * b2;
     }
+  }
 }
 
 }  // namespace
@@ -199,6 +238,8 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
     for (std::size_t q = 0; q < np; ++q) order_[fill[block_of_[q]]++] = q;
   }
 
+  const RowOffsets<4> rows4(grid_);
+  const RowOffsets<6> rows6(grid_);
   auto scatter_block = [&](int b) {
     double w[216];
     std::size_t id[216];
@@ -206,6 +247,8 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
     double* o0 = omega.c[0].data();
     double* o1 = omega.c[1].data();
     double* o2 = omega.c[2].data();
+    PointStencil<4> ps4;
+    PointStencil<6> ps6;
     for (std::size_t r = block_start_[b]; r < block_start_[b + 1]; ++r) {
       const std::size_t q = order_[r];
       const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
@@ -214,12 +257,12 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
                             (p.x[1][q] - grid_.origin[1]) / grid_.h,
                             (p.x[2][q] - grid_.origin[2]) / grid_.h};
       const double av[3] = {a0, a1, a2};
-      if (m == 4 && interior<4>(grid_, sg)) {
-        scatter_interior<4>(kernel_, grid_, sg, av, o0, o1, o2);
+      if (m == 4 && ps4.set(kernel_, grid_, sg)) {
+        scatter_interior<4>(ps4, rows4, av, o0, o1, o2);
         continue;
       }
-      if (m == 6 && interior<6>(grid_, sg)) {
-        scatter_interior<6>(kernel_, grid_, sg, av, o0, o1, o2);
+      if (m == 6 && ps6.set(kernel_, grid_, sg)) {
+        scatter_interior<6>(ps6, rows6, av, o0, o1, o2);
         continue;
       }
       if (m == 4)
@@ -258,20 +301,31 @@ void Interpolator::m2p(const std::vector<const double*>& fields,
   const int m = kernel_support(kernel_);
   const int m3 = m * m * m;
   const long long np = static_cast<long long>(npoints);
+  const RowOffsets<4> rows4(grid_);
+  const RowOffsets<6> rows6(grid_);
+  const double* const* fv = fields.data();
 #pragma omp parallel for schedule(static)
   for (long long q = 0; q < np; ++q) {
     const double sg[3] = {(x[0][q] - grid_.origin[0]) / grid_.h,
                           (x[1][q] - grid_.origin[1]) / grid_.h,
                           (x[2][q] - grid_.origin[2]) / grid_.h};
-    if (m == 4 && interior<4>(grid_, sg)) {
-      double acc[16];
-      gather_interior<4>(kernel_, grid_, sg, fields, acc);
-      for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
-      continue;
+    double acc[16];
+    bool done = false;
+    if (m == 4) {
+      PointStencil<4> ps;
+      if ((done = ps.set(kernel_, grid_, sg))) {
+        if (nf == 6)
+          gather_interior<4, 6>(ps, rows4, fv, nf, acc);
+        else if (nf == 3)
+          gather_interior<4, 3>(ps, rows4, fv, nf, acc);
+        else
+          gather_interior<4, 0>(ps, rows4, fv, nf, acc);
+      }
+    } else {
+      PointStencil<6> ps;
+      if ((done = ps.set(kernel_, grid_, sg))) gather_interior<6, 0>(ps, rows6, fv, nf, acc);
     }
-    if (m == 6 && interior<6>(grid_, sg)) {
-      double acc[16];
-      gather_interior<6>(kernel_, grid_, sg, fields, acc);
+    if (done) {
       for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
       continue;
     }
@@ -282,11 +336,54 @@ void Interpolator::m2p(const std::vector<const double*>& fields,
     else
       point_stencil<6>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
     for (int f = 0; f < nf; ++f) {
-      const double* fv = fields[f];
-      double acc = 0.0;
-      for (int t = 0; t < m3; ++t) acc += w[t] * fv[id[t]];
-      out[f][q] = acc;
+      const double* ff = fields[f];
+      double a = 0.0;
+      for (int t = 0; t < m3; ++t) a += w[t] * ff[id[t]];
+      out[f][q] = a;
     }
+  }
+}
+
+void Interpolator::m2p_interleaved(const double* f, int nf, const std::array<const double*, 3>& x,
+                                   std::size_t npoints, const std::vector<double*>& out) const {
+  FLAPSIM_CHECK(nf >= 1 && nf <= 16 && int(out.size()) == nf, "m2p: 1..16 fields, one output each");
+  const int m = kernel_support(kernel_);
+  const int m3 = m * m * m;
+  const long long np = static_cast<long long>(npoints);
+  const RowOffsets<4> rows4(grid_);
+  const RowOffsets<6> rows6(grid_);
+  const std::size_t snf = std::size_t(nf);
+#pragma omp parallel for schedule(static)
+  for (long long q = 0; q < np; ++q) {
+    const double sg[3] = {(x[0][q] - grid_.origin[0]) / grid_.h,
+                          (x[1][q] - grid_.origin[1]) / grid_.h,
+                          (x[2][q] - grid_.origin[2]) / grid_.h};
+    double acc[16];
+    bool done = false;
+    if (m == 4) {
+      PointStencil<4> ps;
+      if ((done = ps.set(kernel_, grid_, sg))) {
+        if (nf == 6)
+          gather_interleaved<4, 6>(ps, rows4, f, nf, acc);
+        else
+          gather_interleaved<4, 0>(ps, rows4, f, nf, acc);
+      }
+    } else {
+      PointStencil<6> ps;
+      if ((done = ps.set(kernel_, grid_, sg))) gather_interleaved<6, 0>(ps, rows6, f, nf, acc);
+    }
+    if (!done) {
+      double w[216];
+      std::size_t id[216];
+      if (m == 4)
+        point_stencil<4>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
+      else
+        point_stencil<6>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
+      for (int c = 0; c < nf; ++c) acc[c] = 0.0;
+      for (int t = 0; t < m3; ++t)
+        for (int c = 0; c < nf; ++c) acc[c] += w[t] * f[snf * id[t] + std::size_t(c)];
+    }
+    for (int c = 0; c < nf; ++c) out[c][q] = acc[c];
   }
 }
 

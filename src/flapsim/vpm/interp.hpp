@@ -41,6 +41,11 @@ class Interpolator {
   void m2p(const std::vector<const double*>& fields, const std::array<const double*, 3>& x,
            std::size_t npoints, const std::vector<double*>& out) const;
 
+  /// M2P from nf interleaved nodal fields, f[nf * node + c] (c < nf <= 16), into out[c][q]:
+  /// one gather of all components per stencil node (the solver's fused velocity + rhs M2P).
+  void m2p_interleaved(const double* f, int nf, const std::array<const double*, 3>& x,
+                       std::size_t npoints, const std::vector<double*>& out) const;
+
   /// True when the kernel support of point x (m, frame D) lies inside the grid in every
   /// unbounded direction (periodic directions always qualify).
   bool inside(const std::array<double, 3>& x) const;

@@ -68,10 +68,16 @@ struct VpmSolver::Impl {
   Stencils st;
   Particles p;
   std::array<std::vector<double>, 3> qx, qa, up, rp;
-  VectorField omega_w, u_w, rhs;        // wake vorticity, velocity (no u_inf), stage rhs
+  VectorField omega_w, u_w, rhs;        // wake vorticity, velocity (no u_inf), scratch
   VectorField omega_b, u_b, omega_sum;  // bound vorticity, its velocity, wake + bound
   bool has_bound = false, bound_valid = false, wake_valid = false, diag_valid = false;
+  // True while particle q sits exactly on node node_of[q] (after remeshing, until the particles
+  // move or change): then M2P at the particles is a plain read of the nodal values (M4' and M6'
+  // interpolate: W(0) = 1, W(+-1, +-2, ...) = 0).
+  bool on_nodes = false;
+  std::vector<std::size_t> node_of;
   std::vector<double> scratch;
+  std::vector<double> f6;  // stage velocity (no u_inf) and rhs interleaved per node (6 values)
   ScalarField div_scratch, phi_scratch;
   double t = 0.0;
   long nstep = 0;
@@ -203,6 +209,7 @@ struct VpmSolver::Impl {
     }
     for (int k = 0; k < n2; ++k) count[k + 1] += count[k];
     p.resize(count[n2]);
+    node_of.resize(count[n2]);
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < n2; ++k) {
       std::size_t q = count[k];
@@ -220,6 +227,7 @@ struct VpmSolver::Impl {
             p.alpha[1][q] = w1 * dv;
             p.alpha[2][q] = w2c * dv;
             p.vol[q] = dv;
+            node_of[q] = id;
             ++q;
           } else if (w2 > 0) {
             dr[0] += w0 * dv;
@@ -235,6 +243,7 @@ struct VpmSolver::Impl {
       for (int c = 0; c < 3; ++c) dropped[c] += sdrop[k][c];
       dropped_abs += sdrop[k][3];
     }
+    on_nodes = true;
   }
 
   void fill_diagnostics(Diagnostics& d) {
@@ -260,6 +269,37 @@ struct VpmSolver::Impl {
   void invalidate() {
     wake_valid = false;
     diag_valid = false;
+  }
+
+  // M2P of the stage velocity and right-hand side (f6, interleaved) at the particles into up, rp.
+  void m2p_stage() {
+    const std::size_t np = p.size();
+    if (on_nodes) {
+      FLAPSIM_CHECK(node_of.size() == np, "vpm: particle-node map out of date");
+      const long long n = static_cast<long long>(np);
+      const std::size_t* nd = node_of.data();
+      const double* f = f6.data();
+      double* u0 = up[0].data();
+      double* u1 = up[1].data();
+      double* u2 = up[2].data();
+      double* r0 = rp[0].data();
+      double* r1 = rp[1].data();
+      double* r2 = rp[2].data();
+#pragma omp parallel for schedule(static)
+      for (long long q = 0; q < n; ++q) {
+        const double* v = f + 6 * nd[q];
+        u0[q] = v[0];
+        u1[q] = v[1];
+        u2[q] = v[2];
+        r0[q] = v[3];
+        r1[q] = v[4];
+        r2[q] = v[5];
+      }
+      return;
+    }
+    interp.m2p_interleaved(
+        f6.data(), 6, {p.x[0].data(), p.x[1].data(), p.x[2].data()}, np,
+        {up[0].data(), up[1].data(), up[2].data(), rp[0].data(), rp[1].data(), rp[2].data()});
   }
 
   // One RK stage's right-hand side: velocity (u_w, no u_inf) and rhs on the grid from the
@@ -291,7 +331,7 @@ struct VpmSolver::Impl {
       }
     }
     wake_valid = false;  // u_w now holds the stage velocity
-    return st.stretching_diffusion(u_w, omega_w, opt.nu, rhs);
+    return st.stretching_diffusion_interleaved(u_w, omega_w, opt.nu, f6);
   }
 
   const Diagnostics& step(double dt) {
@@ -316,11 +356,8 @@ struct VpmSolver::Impl {
         os << "dt*max|grad u| = " << dt * g << " exceeds the blow-up limit " << opt.lcfl_blowup;
         throw RunError(this_step, "Lagrangian CFL", os.str());
       }
-      interp.m2p(
-          {u_w.c[0].data(), u_w.c[1].data(), u_w.c[2].data(), rhs.c[0].data(), rhs.c[1].data(),
-           rhs.c[2].data()},
-          {p.x[0].data(), p.x[1].data(), p.x[2].data()}, np,
-          {up[0].data(), up[1].data(), up[2].data(), rp[0].data(), rp[1].data(), rp[2].data()});
+      m2p_stage();
+      on_nodes = false;  // the update below moves the particles
       const double A = kA[s], B = kB[s];
       const long long n = static_cast<long long>(np);
       for (int c = 0; c < 3; ++c) {
@@ -430,6 +467,7 @@ void VpmSolver::add_particles(const std::vector<Vec3>& x_D, const std::vector<Ve
   Impl& m = *impl_;
   FLAPSIM_CHECK(x_D.size() == alpha.size(), "add_particles: one strength per point");
   const Grid& g = m.opt.grid;
+  m.on_nodes = false;
   if (smoothing == 0.0) {
     for (const Vec3& x : x_D) m.check_inside(x, "add_particles");
     for (std::size_t i = 0; i < x_D.size(); ++i)
@@ -561,6 +599,7 @@ const Particles& VpmSolver::particles() const { return impl_->p; }
 
 void VpmSolver::set_particles(const Particles& p) {
   impl_->p = p;
+  impl_->on_nodes = false;
   impl_->invalidate();
 }
 
@@ -593,5 +632,6 @@ void VpmSolver::reproject_now() {
 Vec3 VpmSolver::total_dropped() const { return impl_->tot_dropped; }
 Vec3 VpmSolver::total_outflow_removed() const { return impl_->tot_outflow; }
 Vec3 VpmSolver::total_boundary_lost() const { return impl_->tot_lost; }
+PoissonSolver& VpmSolver::poisson_solver() { return impl_->poisson; }
 
 }  // namespace flapsim::vpm

@@ -42,6 +42,7 @@
 #include "flapsim/vpm/grid.hpp"
 #include "flapsim/vpm/options.hpp"
 #include "flapsim/vpm/particles.hpp"
+#include "flapsim/vpm/poisson.hpp"
 
 namespace flapsim::vpm {
 
@@ -107,6 +108,9 @@ class VpmSolver {
   Vec3 total_outflow_removed() const;
   /// int omega dV (m^3/s) of the particles removed on leaving an unbounded edge of the grid.
   Vec3 total_boundary_lost() const;
+  /// The Poisson solver behind every velocity solve of a step (same plans, Green's spectra and
+  /// threads), e.g. to benchmark exactly that solve. Using it leaves the flow state unchanged.
+  PoissonSolver& poisson_solver();
 
  private:
   struct Impl;

@@ -86,39 +86,129 @@ Mat3 Stencils::gradient_at(const VectorField& u, int i, int j, int k) const {
 
 double Stencils::stretching_diffusion(const VectorField& u, const VectorField& omega, double nu,
                                       VectorField& rhs) const {
-  const std::size_t N = grid_.size();
-  for (auto& c : rhs.c) c.resize(N);
+  for (auto& c : rhs.c) c.resize(grid_.size());
+  return stretching_sweep(u, omega, nu, &rhs, nullptr);
+}
+
+double Stencils::stretching_diffusion_interleaved(const VectorField& u, const VectorField& omega,
+                                                  double nu, std::vector<double>& f6) const {
+  f6.resize(6 * grid_.size());
+  return stretching_sweep(u, omega, nu, nullptr, f6.data());
+}
+
+// One sweep over the nodes; the general path uses the per-node stencil tables (closures,
+// wrap), the interior path (2 <= i, j, k <= n - 3 on every axis: plain centred stencils) the
+// same weights at fixed offsets, summed in the same order, so both give identical values.
+double Stencils::stretching_sweep(const VectorField& u, const VectorField& omega, double nu,
+                                  VectorField* rhs, double* f6) const {
   const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+  const bool fast = n0 >= 5 && n1 >= 5 && n2 >= 5;
+  // Interior weights (node 2 of each axis) and strides.
+  std::array<std::array<double, 5>, 3> c1{}, c2{};
+  std::array<std::ptrdiff_t, 3> sd{};
+  for (int a = 0; a < 3; ++a) {
+    sd[a] = static_cast<std::ptrdiff_t>(stride_[a]);
+    if (fast) {
+      c1[a] = ax_[a].d1[2];
+      c2[a] = ax_[a].d2[2];
+    }
+  }
   std::vector<double> slab_max(n2, 0.0);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < n2; ++k) {
     double mx = 0.0;
+    auto store = [&](std::size_t id, const double* s, const double* uu) {
+      if (rhs) {
+        for (int r = 0; r < 3; ++r) rhs->c[r][id] = s[r];
+      } else {
+        double* o = f6 + 6 * id;
+        for (int r = 0; r < 3; ++r) {
+          o[r] = uu[r];
+          o[3 + r] = s[r];
+        }
+      }
+    };
+    auto general = [&](int i, int j) {
+      const std::size_t id = grid_.index(i, j, k);
+      const int ii[3] = {i, j, k};
+      double G[3][3];
+      for (int c = 0; c < 3; ++c) {
+        const Axis& A = ax_[c];
+        for (int r = 0; r < 3; ++r)
+          G[r][c] = apply(u.c[r].data(), id, stride_[c], A.off[ii[c]], A.d1[ii[c]]);
+      }
+      double g2 = 0.0;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) g2 += G[r][c] * G[r][c];
+      if (!(g2 <= mx)) mx = g2;  // lets a NaN through
+      const double w0 = omega.c[0][id], w1 = omega.c[1][id], w2 = omega.c[2][id];
+      double sv[3], uu[3];
+      for (int r = 0; r < 3; ++r) {
+        double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;  // (omega . grad) u_r
+        if (nu != 0.0) {
+          double lap = 0.0;
+          for (int c = 0; c < 3; ++c)
+            lap += apply(omega.c[r].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d2[ii[c]]);
+          s += nu * lap;
+        }
+        sv[r] = s;
+        uu[r] = u.c[r][id];
+      }
+      store(id, sv, uu);
+    };
+    const bool kin = fast && k >= 2 && k <= n2 - 3;
     for (int j = 0; j < n1; ++j) {
-      for (int i = 0; i < n0; ++i) {
-        const std::size_t id = grid_.index(i, j, k);
-        const int ii[3] = {i, j, k};
+      if (!(kin && j >= 2 && j <= n1 - 3)) {
+        for (int i = 0; i < n0; ++i) general(i, j);
+        continue;
+      }
+      for (int i = 0; i < 2; ++i) general(i, j);
+      const std::size_t row = grid_.index(0, j, k);
+      for (int i = 2; i <= n0 - 3; ++i) {
+        const std::size_t id = row + std::size_t(i);
         double G[3][3];
         for (int c = 0; c < 3; ++c) {
-          const Axis& A = ax_[c];
-          for (int r = 0; r < 3; ++r)
-            G[r][c] = apply(u.c[r].data(), id, stride_[c], A.off[ii[c]], A.d1[ii[c]]);
+          const std::ptrdiff_t st = sd[c];
+          for (int r = 0; r < 3; ++r) {
+            const double* f = u.c[r].data() + id;
+            double s = 0.0;
+            s += c1[c][0] * f[-2 * st];
+            s += c1[c][1] * f[-st];
+            s += c1[c][2] * f[0];
+            s += c1[c][3] * f[st];
+            s += c1[c][4] * f[2 * st];
+            G[r][c] = s;
+          }
         }
         double g2 = 0.0;
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) g2 += G[r][c] * G[r][c];
-        if (!(g2 <= mx)) mx = g2;  // lets a NaN through
+        if (!(g2 <= mx)) mx = g2;
         const double w0 = omega.c[0][id], w1 = omega.c[1][id], w2 = omega.c[2][id];
+        double sv[3], uu[3];
         for (int r = 0; r < 3; ++r) {
-          double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;  // (omega . grad) u_r
+          double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;
           if (nu != 0.0) {
+            const double* f = omega.c[r].data() + id;
             double lap = 0.0;
-            for (int c = 0; c < 3; ++c)
-              lap += apply(omega.c[r].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d2[ii[c]]);
+            for (int c = 0; c < 3; ++c) {
+              const std::ptrdiff_t st = sd[c];
+              double t = 0.0;
+              t += c2[c][0] * f[-2 * st];
+              t += c2[c][1] * f[-st];
+              t += c2[c][2] * f[0];
+              t += c2[c][3] * f[st];
+              t += c2[c][4] * f[2 * st];
+              lap += t;
+            }
             s += nu * lap;
           }
-          rhs.c[r][id] = s;
+          sv[r] = s;
+          uu[r] = u.c[r][id];
         }
+        store(id, sv, uu);
       }
+      for (int i = std::max(2, n0 - 2); i < n0; ++i) general(i, j);
     }
     slab_max[k] = mx;
   }

@@ -35,6 +35,10 @@ class Stencils {
   /// max over nodes of the Frobenius norm |grad u| (1/s), for the Lagrangian CFL.
   double stretching_diffusion(const VectorField& u, const VectorField& omega, double nu,
                               VectorField& rhs) const;
+  /// The same sweep (same values, same max|grad u|), written interleaved for a fused M2P:
+  /// f6[6 id + r] = u_r, f6[6 id + 3 + r] = rhs_r at node id (f6 resized to 6 grid.size()).
+  double stretching_diffusion_interleaved(const VectorField& u, const VectorField& omega, double nu,
+                                          std::vector<double>& f6) const;
   /// w = curl(u) (D1 differences).
   void curl(const VectorField& u, VectorField& w) const;
   /// d = div(w) (D1 differences).
@@ -57,6 +61,8 @@ class Stencils {
     std::vector<std::array<double, 5>> d2;  // D2 weights (zero outside unbounded grid)
     std::vector<std::array<double, 5>> f4;  // delta^4 weights (zero outside unbounded grid)
   };
+  double stretching_sweep(const VectorField& u, const VectorField& omega, double nu,
+                          VectorField* rhs, double* f6) const;
   Grid grid_;
   std::array<bool, 3> periodic_;
   std::array<Axis, 3> ax_;
