@@ -3,24 +3,15 @@
 
 #include <Eigen/LU>
 
+#include "example_model.hpp"
 #include "flapsim/control/allocation.hpp"
 
 using flapsim::MatX;
 using flapsim::VecX;
 namespace fc = flapsim::control;
 
-namespace {
-MatX S_example() {
-  MatX S(3, 4);
-  S << -20, -3, -15, 4,  //
-      1.5, 2, 6, -1,     //
-      -2, 0.5, -1, 3;
-  return S;
-}
-}  // namespace
-
 TEST(Allocation, PseudoInverseIsARightInverse) {
-  const MatX S = S_example();
+  const MatX S = control_test::example_S();
   const MatX Sp = fc::pseudo_inverse(S);
   EXPECT_LT((S * Sp - MatX::Identity(3, 3)).cwiseAbs().maxCoeff(), 1e-13);
 }
@@ -28,7 +19,7 @@ TEST(Allocation, PseudoInverseIsARightInverse) {
 TEST(Allocation, PseudoInverseSolutionHasTheSmallestNorm) {
   // Every solution of S dq = dF is S+ dF + n with n in the null space of S; S+ dF is orthogonal
   // to that null space, so adding any n makes the norm larger (section 4.3's argument).
-  const MatX S = S_example();
+  const MatX S = control_test::example_S();
   VecX dF(3);
   dF << 1.0, -0.4, 0.2;
   const VecX dq = fc::pseudo_inverse(S) * dF;
@@ -41,7 +32,7 @@ TEST(Allocation, PseudoInverseSolutionHasTheSmallestNorm) {
 
 TEST(Allocation, PitchCompensationCancelsTheBodyPitchInEq10) {
   // Eq. 10 with eq. 11: F = S (dq + theta e0) = S S+ dF = dF, whatever theta.
-  const MatX S = S_example();
+  const MatX S = control_test::example_S();
   const MatX Sp = fc::pseudo_inverse(S);
   VecX dF(3);
   dF << -0.7, 0.3, 0.05;
@@ -53,7 +44,7 @@ TEST(Allocation, PitchCompensationCancelsTheBodyPitchInEq10) {
 }
 
 TEST(Allocation, RankDeficientSensitivityIsRejected) {
-  MatX S = S_example();
+  MatX S = control_test::example_S();
   S.row(2) = 2 * S.row(0);  // M_Y no longer independent of F_Z
   EXPECT_THROW(fc::pseudo_inverse(S), std::invalid_argument);
   EXPECT_THROW(fc::pseudo_inverse(MatX::Zero(3, 4)), std::invalid_argument);

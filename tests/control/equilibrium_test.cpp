@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "example_model.hpp"
 #include "flapsim/control/equilibrium.hpp"
 #include "flapsim/core/error.hpp"
 
@@ -10,20 +11,10 @@ using flapsim::MatX;
 using flapsim::VecX;
 namespace fc = flapsim::control;
 
-namespace {
-MatX S_lin() {
-  MatX S(3, 4);
-  S << -20, -3, -15, 4,  //
-      1.5, 2, 6, -1,     //
-      -2, 0.5, -1, 3;
-  return S;
-}
-}  // namespace
-
 TEST(Equilibrium, TrimsAMildlyNonlinearModelFromItsSensitivity) {
   // F(q) = S q + 3 |q|^2 (1, -0.5, 0.2) + F_bias: Newton-Broyden from the linear S converges
   // to the requested tolerance (1e-4 N) within the evaluation budget.
-  const MatX S = S_lin();
+  const MatX S = control_test::example_S();
   VecX bias(3);
   bias << 5, -1, 0.3;
   VecX curv(3);
@@ -48,7 +39,7 @@ TEST(Equilibrium, MinimumPowerOfALinearModelIsTheAnalyticOne) {
   // Linear F: the trimmed gait is affine in the held value h, q(h) = q_a + q_b h, so the power
   // P = |q - q*|^2 is a parabola in h with its minimum at h* = -q_b.(q_a - q*)/|q_b|^2; the
   // parabola through the sweep's best point and neighbours has its vertex there (round-off).
-  const MatX S = S_lin();
+  const MatX S = control_test::example_S();
   VecX F0(3);
   F0 << -11.77, 0.37, 0.1;
   const fc::ForceModel F = [&](const VecX& q) { return VecX(F0 + S * q); };

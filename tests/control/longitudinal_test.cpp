@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "example_model.hpp"
 #include "flapsim/control/longitudinal.hpp"
 
 using flapsim::MatX;
@@ -11,12 +12,8 @@ using flapsim::VecX;
 namespace fc = flapsim::control;
 
 TEST(Longitudinal, SpeedStepIsCriticallyDampedAndDecoupled) {
-  MatX S(3, 4);  // rows F_Z, F_X, M_Y (N, N, N m per rad); a pitch-coupled, full-rank example
-  S << -20, -3, -15, 4,  //
-      1.5, 2, 6, -1,     //
-      -2, 0.5, -1, 3;
-  VecX q_eq(4);
-  q_eq << 0.09, 0.087, 1.05, 0.52;
+  const MatX S = control_test::example_S();
+  const VecX q_eq = control_test::example_q_eq();
   const double m = 1.2, I = 0.02, a = 0.8, a_th = 1.3, dt = 1e-4;
   const fc::LongitudinalModel model = fc::longitudinal_model(S, q_eq, m, I, a, a_th);
   fc::LongitudinalController ctl(model);

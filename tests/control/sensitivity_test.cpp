@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "example_model.hpp"
 #include "flapsim/control/sensitivity.hpp"
 
 using flapsim::MatX;
@@ -11,13 +12,6 @@ using flapsim::VecX;
 namespace fc = flapsim::control;
 
 namespace {
-MatX known_S() {
-  MatX S(3, 4);          // magnitudes like figure 9's (N per rad)
-  S << -20, -3, -15, 4,  //
-      1.5, 2, 6, -1,     //
-      -2, 0.5, -1, 3;
-  return S;
-}
 // Deterministic "noise" in [-1, 1): mt19937's raw output is specified by the standard, so
 // the same on every platform (unlike its distributions).
 double noise(int k) {
@@ -27,9 +21,9 @@ double noise(int k) {
 }  // namespace
 
 TEST(Sensitivity, SweepsOfALinearModelRecoverSExactly) {
-  const MatX S = known_S();
-  VecX q_eq(4), F0(3);
-  q_eq << 0.09, 0.087, 1.05, 0.52;
+  const MatX S = control_test::example_S();
+  const VecX q_eq = control_test::example_q_eq();
+  VecX F0(3);
   F0 << -11.77, 0.37, 0.0;
   std::vector<fc::Sweep> sweeps;
   for (int p = 0; p < 4; ++p) {
@@ -61,7 +55,7 @@ TEST(Sensitivity, NoisySlopesLieWithinTheirStandardErrors) {
 }
 
 TEST(Sensitivity, LeastSquaresOnAJointDesignRecoversSAndF0) {
-  const MatX S = known_S();
+  const MatX S = control_test::example_S();
   VecX q_ref = VecX::Constant(4, 0.2), F0(3);
   F0 << -10, 1, 0.2;
   std::vector<VecX> q, F;
