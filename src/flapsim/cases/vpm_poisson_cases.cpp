@@ -47,7 +47,10 @@ void run_study(StudyField field, const std::vector<KernelCase>& kernels, const P
     for (const StudyPoint& pt : s.points) {
       csv.row({double(order(kc.kernel)), double(pt.n), pt.u.max_rel, pt.u.l2_rel, pt.psi.max_rel,
                pt.psi.l2_rel});
-      auto& e = m["N" + std::to_string(pt.n)];
+      // (Built with += rather than "N" + to_string: GCC 12's -Wrestrict false positive.)
+      std::string key = "N";
+      key += std::to_string(pt.n);
+      auto& e = m[key];
       e["u_err_max"] = pt.u.max_rel;
       e["u_err_l2"] = pt.u.l2_rel;
       if (blob) {
