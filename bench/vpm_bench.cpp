@@ -2,8 +2,8 @@
 // velocity solve, stretching/diffusion, M2P, update; then remeshing and the solve of the new
 // wake) against its baseline, one 3-component unbounded Poisson velocity solve, on 64^3 and
 // 128^3 grids holding vorticity everywhere, 1 and 2 threads. Reported: time per grid point and
-// the process's peak resident memory (VmHWM). Target: step <= 4x three solves; memory < 2 GiB
-// at 128^3.
+// the process's peak resident memory (VmHWM, reset at the start of each benchmark). Target: step <=
+// 4x three solves; memory < 2 GiB at 128^3.
 //
 // The baseline is exactly the solve a step performs: the VpmSolver's own PoissonSolver object
 // (VpmSolver::poisson_solver(): same plans, Green's spectra, threads and grid) applied to the
@@ -34,6 +34,13 @@ using namespace flapsim;
 using namespace flapsim::vpm;
 
 namespace {
+
+// Resets the process's peak resident set (VmHWM) to the current one (Linux clear_refs "5"), so
+// that each benchmark reports its own peak rather than the largest one run before it.
+void reset_peak_rss() {
+  std::ofstream f("/proc/self/clear_refs");
+  f << "5";
+}
 
 double peak_rss_mib() {
   std::ifstream f("/proc/self/status");
@@ -72,6 +79,7 @@ constexpr double kDt = 1e-4;  // s; dt max|grad u| ~ 3e-3: the state hardly chan
 // A VpmSolver in the steady regime: vorticity everywhere, two warm-up steps (the boundary
 // layer of particles whose support leaves the grid goes in the first one).
 std::unique_ptr<VpmSolver> warm_solver(int n, int threads) {
+  reset_peak_rss();
   omp_set_num_threads(threads);
   VpmOptions o;
   o.grid = cube(n);

@@ -5,6 +5,15 @@
 
 #include "flapsim/core/error.hpp"
 
+// The hot particle <-> mesh loops below are compiled twice, for AVX2 and for baseline x86-64
+// (the project builds without -march), and the loader picks the one the CPU runs. AVX2 without
+// FMA: the same IEEE operations in the same order, so both clones give the same bits.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define FLAPSIM_VPM_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define FLAPSIM_VPM_SIMD_CLONES
+#endif
+
 namespace flapsim::vpm {
 
 namespace {
@@ -173,6 +182,151 @@ inline void scatter_interior(const PointStencil<M>& ps, const RowOffsets<M>& row
   }
 }
 
+// P2M scatter of the particles, block by block in the z-block order `order` (block_start:
+// CSR offsets of the nblocks blocks); phased: even blocks then odd blocks in parallel.
+FLAPSIM_VPM_SIMD_CLONES
+void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kernel,
+                 const Particles& p, const std::size_t* order, const std::size_t* block_start,
+                 int nblocks, bool phased, double inv_h3, double* o0, double* o1, double* o2) {
+  const int m = kernel_support(kernel);
+  const RowOffsets<4> rows4(g);
+  const RowOffsets<6> rows6(g);
+  auto scatter_block = [&](int b) __attribute__((always_inline)) {  // inlined into each clone
+    double w[216];
+    std::size_t id[216];
+    const int m3 = m * m * m;
+    PointStencil<4> ps4;
+    PointStencil<6> ps6;
+    for (std::size_t r = block_start[b]; r < block_start[b + 1]; ++r) {
+      const std::size_t q = order[r];
+      const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
+                   a2 = p.alpha[2][q] * inv_h3;
+      const double sg[3] = {(p.x[0][q] - g.origin[0]) / g.h, (p.x[1][q] - g.origin[1]) / g.h,
+                            (p.x[2][q] - g.origin[2]) / g.h};
+      const double av[3] = {a0, a1, a2};
+      if (m == 4 && ps4.set(kernel, g, sg)) {
+        scatter_interior<4>(ps4, rows4, av, o0, o1, o2);
+        continue;
+      }
+      if (m == 6 && ps6.set(kernel, g, sg)) {
+        scatter_interior<6>(ps6, rows6, av, o0, o1, o2);
+        continue;
+      }
+      if (m == 4)
+        point_stencil<4>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
+      else
+        point_stencil<6>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
+      for (int t = 0; t < m3; ++t) {
+        o0[id[t]] += w[t] * a0;
+        o1[id[t]] += w[t] * a1;
+        o2[id[t]] += w[t] * a2;
+      }
+    }
+  };
+
+  if (!phased) {
+    for (int b = 0; b < nblocks; ++b) scatter_block(b);
+    return;
+  }
+  for (int parity = 0; parity < 2; ++parity) {
+    const int count = (nblocks - parity + 1) / 2;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int t = 0; t < count; ++t) scatter_block(parity + 2 * t);
+  }
+}
+
+FLAPSIM_VPM_SIMD_CLONES
+void m2p_interleaved_run(const Grid& g, const std::array<bool, 3>& periodic, Kernel kernel,
+                         const double* f, int nf, const std::array<const double*, 3>& x,
+                         std::size_t npoints, double* const* out) {
+  const int m = kernel_support(kernel);
+  const int m3 = m * m * m;
+  const long long np = static_cast<long long>(npoints);
+  const RowOffsets<4> rows4(g);
+  const RowOffsets<6> rows6(g);
+  const std::size_t snf = std::size_t(nf);
+#pragma omp parallel for schedule(static)
+  for (long long q = 0; q < np; ++q) {
+    const double sg[3] = {(x[0][q] - g.origin[0]) / g.h, (x[1][q] - g.origin[1]) / g.h,
+                          (x[2][q] - g.origin[2]) / g.h};
+    double acc[16];
+    bool done = false;
+    if (m == 4) {
+      PointStencil<4> ps;
+      if ((done = ps.set(kernel, g, sg))) {
+        if (nf == 6)
+          gather_interleaved<4, 6>(ps, rows4, f, nf, acc);
+        else
+          gather_interleaved<4, 0>(ps, rows4, f, nf, acc);
+      }
+    } else {
+      PointStencil<6> ps;
+      if ((done = ps.set(kernel, g, sg))) gather_interleaved<6, 0>(ps, rows6, f, nf, acc);
+    }
+    if (!done) {
+      double w[216];
+      std::size_t id[216];
+      if (m == 4)
+        point_stencil<4>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
+      else
+        point_stencil<6>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
+      for (int c = 0; c < nf; ++c) acc[c] = 0.0;
+      for (int t = 0; t < m3; ++t)
+        for (int c = 0; c < nf; ++c) acc[c] += w[t] * f[snf * id[t] + std::size_t(c)];
+    }
+    for (int c = 0; c < nf; ++c) out[c][q] = acc[c];
+  }
+}
+
+FLAPSIM_VPM_SIMD_CLONES
+void m2p_run(const Grid& g, const std::array<bool, 3>& periodic, Kernel kernel,
+             const double* const* fields, int nf, const std::array<const double*, 3>& x,
+             std::size_t npoints, double* const* out) {
+  const int m = kernel_support(kernel);
+  const int m3 = m * m * m;
+  const long long np = static_cast<long long>(npoints);
+  const RowOffsets<4> rows4(g);
+  const RowOffsets<6> rows6(g);
+  const double* const* fv = fields;
+#pragma omp parallel for schedule(static)
+  for (long long q = 0; q < np; ++q) {
+    const double sg[3] = {(x[0][q] - g.origin[0]) / g.h, (x[1][q] - g.origin[1]) / g.h,
+                          (x[2][q] - g.origin[2]) / g.h};
+    double acc[16];
+    bool done = false;
+    if (m == 4) {
+      PointStencil<4> ps;
+      if ((done = ps.set(kernel, g, sg))) {
+        if (nf == 6)
+          gather_interior<4, 6>(ps, rows4, fv, nf, acc);
+        else if (nf == 3)
+          gather_interior<4, 3>(ps, rows4, fv, nf, acc);
+        else
+          gather_interior<4, 0>(ps, rows4, fv, nf, acc);
+      }
+    } else {
+      PointStencil<6> ps;
+      if ((done = ps.set(kernel, g, sg))) gather_interior<6, 0>(ps, rows6, fv, nf, acc);
+    }
+    if (done) {
+      for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
+      continue;
+    }
+    double w[216];
+    std::size_t id[216];
+    if (m == 4)
+      point_stencil<4>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
+    else
+      point_stencil<6>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
+    for (int f = 0; f < nf; ++f) {
+      const double* ff = fields[f];
+      double a = 0.0;
+      for (int t = 0; t < m3; ++t) a += w[t] * ff[id[t]];
+      out[f][q] = a;
+    }
+  }
+}
+
 }  // namespace
 
 Interpolator::Interpolator(const Grid& grid, std::array<bool, 3> periodic, Kernel kernel)
@@ -238,58 +392,12 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
     for (std::size_t q = 0; q < np; ++q) order_[fill[block_of_[q]]++] = q;
   }
 
-  const RowOffsets<4> rows4(grid_);
-  const RowOffsets<6> rows6(grid_);
-  auto scatter_block = [&](int b) {
-    double w[216];
-    std::size_t id[216];
-    const int m3 = m * m * m;
-    double* o0 = omega.c[0].data();
-    double* o1 = omega.c[1].data();
-    double* o2 = omega.c[2].data();
-    PointStencil<4> ps4;
-    PointStencil<6> ps6;
-    for (std::size_t r = block_start_[b]; r < block_start_[b + 1]; ++r) {
-      const std::size_t q = order_[r];
-      const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
-                   a2 = p.alpha[2][q] * inv_h3;
-      const double sg[3] = {(p.x[0][q] - grid_.origin[0]) / grid_.h,
-                            (p.x[1][q] - grid_.origin[1]) / grid_.h,
-                            (p.x[2][q] - grid_.origin[2]) / grid_.h};
-      const double av[3] = {a0, a1, a2};
-      if (m == 4 && ps4.set(kernel_, grid_, sg)) {
-        scatter_interior<4>(ps4, rows4, av, o0, o1, o2);
-        continue;
-      }
-      if (m == 6 && ps6.set(kernel_, grid_, sg)) {
-        scatter_interior<6>(ps6, rows6, av, o0, o1, o2);
-        continue;
-      }
-      if (m == 4)
-        point_stencil<4>(kernel_, grid_, periodic_, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
-      else
-        point_stencil<6>(kernel_, grid_, periodic_, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
-      for (int t = 0; t < m3; ++t) {
-        o0[id[t]] += w[t] * a0;
-        o1[id[t]] += w[t] * a1;
-        o2[id[t]] += w[t] * a2;
-      }
-    }
-  };
-
   // Blocks of the same parity write disjoint z slabs (a block's particles write into it and the
   // next block), except through the periodic wrap when the blocks do not tile the period evenly:
   // then everything runs serially (still one fixed order).
   const bool phased = !(periodic_[2] && (nz % m != 0 || nblocks % 2 != 0)) && nblocks > 1;
-  if (!phased) {
-    for (int b = 0; b < nblocks; ++b) scatter_block(b);
-    return;
-  }
-  for (int parity = 0; parity < 2; ++parity) {
-    const int count = (nblocks - parity + 1) / 2;
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int t = 0; t < count; ++t) scatter_block(parity + 2 * t);
-  }
+  p2m_scatter(grid_, periodic_, kernel_, p, order_.data(), block_start_.data(), nblocks, phased,
+              inv_h3, omega.c[0].data(), omega.c[1].data(), omega.c[2].data());
 }
 
 void Interpolator::m2p(const std::vector<const double*>& fields,
@@ -298,93 +406,13 @@ void Interpolator::m2p(const std::vector<const double*>& fields,
   FLAPSIM_CHECK(fields.size() == out.size(), "m2p: one output per field");
   const int nf = static_cast<int>(fields.size());
   FLAPSIM_CHECK(nf <= 16, "m2p: at most 16 fields at once");
-  const int m = kernel_support(kernel_);
-  const int m3 = m * m * m;
-  const long long np = static_cast<long long>(npoints);
-  const RowOffsets<4> rows4(grid_);
-  const RowOffsets<6> rows6(grid_);
-  const double* const* fv = fields.data();
-#pragma omp parallel for schedule(static)
-  for (long long q = 0; q < np; ++q) {
-    const double sg[3] = {(x[0][q] - grid_.origin[0]) / grid_.h,
-                          (x[1][q] - grid_.origin[1]) / grid_.h,
-                          (x[2][q] - grid_.origin[2]) / grid_.h};
-    double acc[16];
-    bool done = false;
-    if (m == 4) {
-      PointStencil<4> ps;
-      if ((done = ps.set(kernel_, grid_, sg))) {
-        if (nf == 6)
-          gather_interior<4, 6>(ps, rows4, fv, nf, acc);
-        else if (nf == 3)
-          gather_interior<4, 3>(ps, rows4, fv, nf, acc);
-        else
-          gather_interior<4, 0>(ps, rows4, fv, nf, acc);
-      }
-    } else {
-      PointStencil<6> ps;
-      if ((done = ps.set(kernel_, grid_, sg))) gather_interior<6, 0>(ps, rows6, fv, nf, acc);
-    }
-    if (done) {
-      for (int f = 0; f < nf; ++f) out[f][q] = acc[f];
-      continue;
-    }
-    double w[216];
-    std::size_t id[216];
-    if (m == 4)
-      point_stencil<4>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
-    else
-      point_stencil<6>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
-    for (int f = 0; f < nf; ++f) {
-      const double* ff = fields[f];
-      double a = 0.0;
-      for (int t = 0; t < m3; ++t) a += w[t] * ff[id[t]];
-      out[f][q] = a;
-    }
-  }
+  m2p_run(grid_, periodic_, kernel_, fields.data(), nf, x, npoints, out.data());
 }
 
 void Interpolator::m2p_interleaved(const double* f, int nf, const std::array<const double*, 3>& x,
                                    std::size_t npoints, const std::vector<double*>& out) const {
   FLAPSIM_CHECK(nf >= 1 && nf <= 16 && int(out.size()) == nf, "m2p: 1..16 fields, one output each");
-  const int m = kernel_support(kernel_);
-  const int m3 = m * m * m;
-  const long long np = static_cast<long long>(npoints);
-  const RowOffsets<4> rows4(grid_);
-  const RowOffsets<6> rows6(grid_);
-  const std::size_t snf = std::size_t(nf);
-#pragma omp parallel for schedule(static)
-  for (long long q = 0; q < np; ++q) {
-    const double sg[3] = {(x[0][q] - grid_.origin[0]) / grid_.h,
-                          (x[1][q] - grid_.origin[1]) / grid_.h,
-                          (x[2][q] - grid_.origin[2]) / grid_.h};
-    double acc[16];
-    bool done = false;
-    if (m == 4) {
-      PointStencil<4> ps;
-      if ((done = ps.set(kernel_, grid_, sg))) {
-        if (nf == 6)
-          gather_interleaved<4, 6>(ps, rows4, f, nf, acc);
-        else
-          gather_interleaved<4, 0>(ps, rows4, f, nf, acc);
-      }
-    } else {
-      PointStencil<6> ps;
-      if ((done = ps.set(kernel_, grid_, sg))) gather_interleaved<6, 0>(ps, rows6, f, nf, acc);
-    }
-    if (!done) {
-      double w[216];
-      std::size_t id[216];
-      if (m == 4)
-        point_stencil<4>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
-      else
-        point_stencil<6>(kernel_, grid_, periodic_, x[0][q], x[1][q], x[2][q], w, id);
-      for (int c = 0; c < nf; ++c) acc[c] = 0.0;
-      for (int t = 0; t < m3; ++t)
-        for (int c = 0; c < nf; ++c) acc[c] += w[t] * f[snf * id[t] + std::size_t(c)];
-    }
-    for (int c = 0; c < nf; ++c) out[c][q] = acc[c];
-  }
+  m2p_interleaved_run(grid_, periodic_, kernel_, f, nf, x, npoints, out.data());
 }
 
 }  // namespace flapsim::vpm
