@@ -3,6 +3,8 @@
 #include "flapsim/polar/tabulated.hpp"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -146,6 +148,47 @@ TEST(TabulatedPolar, ExtensionIsCountedAndContinuous) {
   EXPECT_EQ(p.usage().re_below + p.usage().re_above, 2);
   const_cast<TabulatedPolar&>(p).reset_usage();
   EXPECT_EQ(p.usage().lookups, 0);
+}
+
+TEST(TabulatedPolar, HoldEdgeExtensionKeepsTheEdgeCoefficientsAndIsCounted) {
+  FlatPlateExtension ext;
+  ext.model = ExtensionModel::kHoldEdge;
+  const std::vector<std::string> files{kAirfoils + "as6092_Re100k_N9.pol",
+                                       kAirfoils + "as6092_Re250k_N9.pol"};
+  const TabulatedPolar p = load_tabulated_polar(files, ext);
+  const TabulatedPolar fp = load_tabulated_polar(files);
+  const XfoilPolar& t = p.tables()[0];
+  // At Re 1e5 exactly the first table: beyond its ends the edge rows, at any distance.
+  for (double a : {16.5, 25.0, 40.0, 89.0}) {
+    const Coefficients c = p.at(a * kDegToRad, 1e5);
+    EXPECT_TRUE(c.alpha_extended);
+    EXPECT_EQ(c.cl, t.cl.back()) << a;
+    EXPECT_EQ(c.cd, t.cd.back()) << a;
+    EXPECT_EQ(c.cm, t.cm.back()) << a;
+  }
+  const Coefficients b = p.at(-35 * kDegToRad, 1e5);
+  EXPECT_EQ(b.cl, t.cl.front());
+  EXPECT_EQ(b.cd, t.cd.front());
+  // Inside the table both models agree exactly (the extension is not used).
+  for (double a : {-9.5, -3.0, 0.0, 7.25, 15.9}) {
+    const Coefficients h = p.at(a * kDegToRad, 1.6e5), f = fp.at(a * kDegToRad, 1.6e5);
+    EXPECT_FALSE(h.alpha_extended);
+    EXPECT_EQ(h.cl, f.cl);
+    EXPECT_EQ(h.cd, f.cd);
+    EXPECT_EQ(h.cm, f.cm);
+  }
+  // Counted as the flat-plate extension is: 4 above, 1 below, 10 lookups.
+  EXPECT_EQ(p.usage().alpha_above, 4);
+  EXPECT_EQ(p.usage().alpha_below, 1);
+  EXPECT_EQ(p.usage().lookups, 10);
+  EXPECT_THAT(p.describe(), HasSubstr("hold-edge"));
+  EXPECT_THAT(fp.describe(), HasSubstr("flat-plate"));
+}
+
+TEST(ExtensionModel, NamesRoundTripAndUnknownIsAnInputError) {
+  for (ExtensionModel m : {ExtensionModel::kFlatPlate, ExtensionModel::kHoldEdge})
+    EXPECT_EQ(parse_extension_model(extension_model_name(m), "x"), m);
+  EXPECT_THROW(parse_extension_model("clamp", "polar.extension"), InputError);
 }
 
 TEST(TabulatedPolar, MixedSetsAreInputErrors) {

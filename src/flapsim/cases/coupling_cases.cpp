@@ -7,8 +7,8 @@
 //   lift peak    max lift (-F_Z) of the last period within +-tolerance.peak_phase of
 //                mid-downstroke (t/T = 0 mod 1: the gait's phase origin);
 //   thrust       the mean F_X over the downstroke (t/T in [-1/4, 1/4] mod 1) is > 0;
-//   resolution   (validation.refined_run) the run again at h / refine_factor: last-period
-//                (F_X, F_Z) differ by < tolerance.resolution x |F|.
+//   resolution   (validation.refined_run) the run again at h / refine_factor: the last-period
+//                F_X, F_Z and M_Y each differ by < tolerance.resolution x their value at h.
 // Sign conventions: frame I, Z down: lift = -F_Z, thrust = +F_X. M_Y about the body's CoG
 // (nose up positive).
 #include <algorithm>
@@ -23,13 +23,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flapsim/cases/common.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/coupling/step.hpp"
 #include "flapsim/io/output.hpp"
 #include "flapsim/liftingline/line.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/polar/tabulated.hpp"
-#include "flapsim/cases/common.hpp"
 #include "flapsim/scenario/kind.hpp"
 #include "flapsim/vpm/solver.hpp"
 
@@ -61,6 +61,9 @@ void keys(Schema& s) {
            std::string("data/airfoils/as6092_Re100k_N9.pol,data/airfoils/as6092_Re140k_N9.pol,"
                        "data/airfoils/as6092_Re180k_N9.pol,data/airfoils/as6092_Re250k_N9.pol"),
            {}, "AS6092 XFOIL polars (comma-separated, relative to the repository)");
+  s.string("polar.extension", std::string("flat-plate"), {},
+           "beyond the tables' alpha range (-10..16 deg): flat-plate (blend to the flat plate) "
+           "or hold-edge (edge coefficients held); polar/extension.hpp, docs/coupling.md");
   s.real("resolution.h", 0.05, Schema::positive(), "m", "VPM grid spacing");
   s.real("resolution.cfl", 1.0, {0.1, 8}, "", "U0 dt / h (dt rounded to divide the period)");
   s.integer("resolution.line_points", 20, {5, 400}, "lifting-line points per wing");
@@ -81,7 +84,7 @@ void keys(Schema& s) {
   s.real("tolerance.periodic", 0.02, Schema::positive(), "",
          "last two periods' mean forces differ by < this x |F|");
   s.real("tolerance.resolution", 0.05, Schema::positive(), "",
-         "the two resolutions' mean forces differ by < this x |F|");
+         "the two resolutions' last-period F_X, F_Z, M_Y each differ by < this x their value");
   s.real("tolerance.peak_phase", 0.125, Schema::positive(), "",
          "|t/T of max lift - mid-downstroke| < this");
 }
@@ -108,7 +111,9 @@ cp::CouplingOptions options_from(const Params& p, double h) {
   std::vector<std::string> files;
   for (const auto& f : split_commas(p.string("polar.files"))) files.push_back(data_path(f));
   if (files.empty()) throw InputError(p.where("polar.files"), "no polar files listed");
-  o.polar = std::make_shared<polar::TabulatedPolar>(polar::load_tabulated_polar(files));
+  polar::FlatPlateExtension ext;
+  ext.model = polar::parse_extension_model(p.string("polar.extension"), p.where("polar.extension"));
+  o.polar = std::make_shared<polar::TabulatedPolar>(polar::load_tabulated_polar(files, ext));
   const double core = p.real("resolution.core_over_h");
   o.line.spacing = h;
   o.line.delta = core * h;
@@ -233,6 +238,53 @@ nlohmann::json snapshot(const cp::CoupledBird& c, double T) {
   return s;
 }
 
+/// Angle of attack (rad) of a relative velocity at a line point, as liftingline measures it.
+double section_alpha(const liftingline::LinePoint& q, const Vec3& vrel) {
+  const Vec3 vp = vrel - vrel.dot(q.e_line) * q.e_line;
+  return std::atan2(vp.dot(q.e_up), vp.dot(q.e_chord));
+}
+
+void write_line_points(const cp::CoupledBird& c, double tT, double U0, io::CsvWriter& csv) {
+  const Vec3 u_inf(-U0, 0, 0);
+  for (int side = 0; side < 2; ++side) {
+    const auto& L = c.lines()[side];
+    const std::size_t n = L.geometry.size();
+    const std::vector<double> eta = liftingline::arc_fraction(L.geometry);
+    for (std::size_t k = 0; k < n; ++k) {  // k: root to tip
+      const std::size_t j = cp::solver_index(k, n, side);
+      const auto& q = L.geometry[j];
+      const auto& r = L.result.points[j];
+      const double twist =
+          c.extracted()[side].points.size() == n ? c.extracted()[side].points[k].twist : 0.0;
+      csv.row({tT,
+               double(side),
+               double(k),
+               side == 0 ? eta[j] : 1.0 - eta[j],
+               q.x.x(),
+               q.x.y(),
+               q.x.z(),
+               q.chord,
+               twist * kRadToDeg,
+               r.alpha * kRadToDeg,
+               section_alpha(q, u_inf - q.v) * kRadToDeg,
+               section_alpha(q, u_inf) * kRadToDeg,
+               r.re,
+               r.cl,
+               r.cd,
+               r.cm,
+               r.extended ? 1.0 : 0.0,
+               r.weight,
+               r.force.x(),
+               r.force.y(),
+               r.force.z(),
+               q.v.x(),
+               q.v.y(),
+               q.v.z(),
+               -r.force.dot(q.v)});
+    }
+  }
+}
+
 // ---- one run ----------------------------------------------------------------------------------
 struct PeriodMean {
   double FX = 0, FZ = 0, MY = 0, P = 0;
@@ -256,6 +308,8 @@ struct RunOutcome {
   double total_mass = 0;  // kg
   double max_residual = 0;
   long unconverged = 0;
+  std::string polar_describe;
+  long line_point_steps = 0;  ///< sum over the steps of the points of both lines
 };
 
 RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool write,
@@ -275,8 +329,9 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
   out.mb_substeps = o.mb_substeps;
   out.grid_nodes = bird.flow().grid().size();
   out.total_mass = bird.bird().model.total_mass();
+  out.polar_describe = o.polar->describe();
   io::CsvWriter* csv = nullptr;
-  if (write) {
+  {  // the refined run writes its own timeseries_refined.csv (no VTK, no snapshots)
     std::vector<std::string> cols{"t_s",       "t_over_T",  "FX_N",       "FY_N",
                                   "FZ_N",      "MY_cog_Nm", "FX_right_N", "FZ_right_N",
                                   "FX_left_N", "FZ_left_N", "drag_body_N"};
@@ -287,8 +342,39 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
                           "newton_residual", "converged", "extraction_iterations",
                           "extraction_attempts", "extraction_fallbacks", "particles", "lcfl"})
       cols.push_back(n);
-    csv = &ctx.out.timeseries(cols);
+    csv = &ctx.out.timeseries(cols, write ? "timeseries" : "timeseries_refined");
   }
+  // Per lifting-line point over the last period (line_points.csv): the angle of attack the
+  // solver used, a quasi-steady estimate from the kinematics alone (free stream minus the
+  // point's velocity, no induced velocity) and the geometric incidence (free stream only).
+  io::CsvWriter* pts_csv = nullptr;
+  if (write)
+    pts_csv = &ctx.out.timeseries({"t_over_T",
+                                   "side",
+                                   "k_root_to_tip",
+                                   "eta_root_to_tip",
+                                   "x_m",
+                                   "y_m",
+                                   "z_m",
+                                   "chord_m",
+                                   "twist_deg",
+                                   "alpha_deg",
+                                   "alpha_qs_deg",
+                                   "alpha_geo_deg",
+                                   "re",
+                                   "cl",
+                                   "cd",
+                                   "cm",
+                                   "extended",
+                                   "weight_m",
+                                   "Fx_N",
+                                   "Fy_N",
+                                   "Fz_N",
+                                   "vx_m_s",
+                                   "vy_m_s",
+                                   "vz_m_s",
+                                   "P_aero_W"},
+                                  "line_points");
   nlohmann::json snaps = nlohmann::json::array();
   ctx.progress.start(label, nsteps);
   PeriodMean acc;
@@ -315,6 +401,7 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
     out.fallbacks += r.extraction_fallbacks;
     out.attempts += r.extraction_attempts;
     out.polar_extended += r.polar_extended;
+    for (const auto& Ln : bird.lines()) out.line_point_steps += long(Ln.geometry.size());
     acc.FX += r.force_line.x() / spp;
     acc.FZ += r.force_line.z() / spp;
     acc.MY += r.moment_cog.y() / spp;
@@ -329,6 +416,7 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
       out.FX.push_back(r.force_line.x());
       out.FZ.push_back(r.force_line.z());
     }
+    if (pts_csv && last) write_line_points(bird, tT, o.U0, *pts_csv);
     const vpm::Diagnostics& dg = bird.flow().diagnostics();
     if (csv) {
       std::vector<double> row{r.t,
@@ -350,14 +438,14 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
                   double(r.extraction_iterations), double(r.extraction_attempts),
                   double(r.extraction_fallbacks), double(r.particles), dg.lcfl});
       csv->row(row);
-      if (vtk_every > 0 && i % vtk_every == 0) {
+      if (write && vtk_every > 0 && i % vtk_every == 0) {
         ctx.out.poly("lines", i, r.t, lines_poly(bird));
         ctx.out.poly("skeleton", i, r.t, bird_poly(bird, false));
         ctx.out.poly("feathers", i, r.t, bird_poly(bird, true));
       }
-      if (field_every > 0 && (i + 1) % field_every == 0)
+      if (write && field_every > 0 && (i + 1) % field_every == 0)
         ctx.out.field("wake", i + 1, r.t + o.dt, wake_image(bird.flow()));
-      if (last && (i - (nsteps - spp)) % snap_every == 0) {
+      if (write && last && (i - (nsteps - spp)) % snap_every == 0) {
         nlohmann::json s = snapshot(bird, T);
         s["t_over_T"] = tT;
         snaps.push_back(s);
@@ -396,8 +484,19 @@ nlohmann::json times_json(const RunOutcome& o) {
           {"share_flow_vpm_step", t.vpm_step / tot},
           {"share_flow_sample", t.flow_sample / tot},
           {"share_lifting_line_solve", t.circulation / tot},
-          {"share_wing_contour_and_line_extraction", t.lines / tot},
-          {"share_multibody", (t.multibody_step + t.gait_multibody + t.feathers) / tot}};
+          {"share_wing_geometry", t.geometry / tot},
+          {"share_line_extraction", t.lines / tot},
+          {"share_force_transfer_torques_power", t.feathers / tot},
+          {"share_multibody", (t.multibody_step + t.gait_multibody + t.feathers) / tot},
+          {"stage_s",
+           {{"gait_multibody_state", t.gait_multibody},
+            {"wing_geometry", t.geometry},
+            {"lifting_line_extraction", t.lines},
+            {"flow_sample", t.flow_sample},
+            {"circulation_forces", t.circulation},
+            {"feather_forces_torques_power", t.feathers},
+            {"multibody_step", t.multibody_step},
+            {"vpm_step", t.vpm_step}}}};
 }
 
 void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
@@ -425,6 +524,9 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   M["newton_unconverged_steps"] = a.unconverged;
   M["newton_max_residual_rel"] = a.max_residual;
   M["polar_extended_points"] = a.polar_extended;
+  M["polar_extended_fraction"] =
+      double(a.polar_extended) / std::max(1.0, double(a.line_point_steps));
+  H["polar"] = a.polar_describe;
   M["vpm_cfl_violations"] = a.cfl_violations;
   M["mb_substeps"] = a.mb_substeps;
   H["extraction_fallback_wing_steps"] = a.fallbacks;
@@ -473,13 +575,33 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
     M["refined"] = {{"h_m", h / f}, {"times", times_json(b)}};
     if (!b.periods.empty()) {
       const PeriodMean& B = b.periods.back();
+      nlohmann::json bper = nlohmann::json::array();
+      for (const auto& m : b.periods)
+        bper.push_back({{"FX_N", m.FX}, {"FZ_N", m.FZ}, {"MY_Nm", m.MY}, {"P_W", m.P}});
+      M["refined"]["period_means"] = bper;
       M["refined"]["FX_mean_N"] = B.FX;
       M["refined"]["FZ_mean_N"] = B.FZ;
       M["refined"]["MY_mean_Nm"] = B.MY;
       M["refined"]["P_mean_W"] = B.P;
-      const double dr = rel_diff(L, B);
+      M["refined"]["polar_extended_points"] = b.polar_extended;
+      M["refined"]["newton_unconverged_steps"] = b.unconverged;
+      if (b.periods.size() >= 2)
+        M["refined"]["periodicity_rel"] = rel_diff(B, b.periods[b.periods.size() - 2]);
+      // Each of F_X, F_Z, M_Y against its own magnitude at h (the strictest reading of
+      // "the period-averaged forces differ by < 5 %"), and |dF| / |F| of the (X, Z) force.
+      const double dx = std::abs(L.FX - B.FX) / std::abs(L.FX),
+                   dz = std::abs(L.FZ - B.FZ) / std::abs(L.FZ),
+                   dm = std::abs(L.MY - B.MY) / std::abs(L.MY), dr = rel_diff(L, B);
       M["resolution_rel"] = dr;
-      ok = ok && b.status == cp::Status::ok && dr < p.real("tolerance.resolution");
+      M["resolution_rel_FX"] = dx;
+      M["resolution_rel_FZ"] = dz;
+      M["resolution_rel_MY"] = dm;
+      M["resolution_rel_P"] = std::abs(L.P - B.P) / std::abs(L.P);
+      const double tol = p.real("tolerance.resolution");
+      const bool res_ok = b.status == cp::Status::ok && b.periods.size() == a.periods.size() &&
+                          dx < tol && dz < tol && dm < tol;
+      M["resolution_passed"] = res_ok;
+      ok = ok && res_ok;
     } else {
       ok = false;
     }
@@ -490,7 +612,7 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
       {"periodicity_rel", "< tolerance.periodic: |F_last - F_previous| / |F_last| (X, Z)"},
       {"lift_peak_phase_t_over_T", "|.| < tolerance.peak_phase (0 = mid-downstroke)"},
       {"FX_mean_downstroke_N", "> 0 (thrust in the downstroke, section 5.1)"},
-      {"resolution_rel", "< tolerance.resolution, h vs h / refine_factor"}};
+      {"resolution_rel_FX", "< tolerance.resolution, h vs h / refine_factor (also _FZ, _MY)"}};
   ctx.result.passed = ok;
 }
 

@@ -123,9 +123,11 @@ const StepReport& CoupledBird::step() {
   // 3-4. wing geometry (contours of both wings, inside extract_wing_line) and lifting lines:
   // extraction (warm start: the previous line), twist, velocities.
   const Vec3 c = cog();
+  double contour_s = 0;
   for (int side = 0; side < 2; ++side) {
     ExtractionStats es;
     line_[side] = extract_wing_line(bird_, d_lines_, s_.q, side, o_.line_points, &prev_[side], &es);
+    contour_s += es.contour_s;
     r_.extraction_attempts += es.attempts;
     r_.extraction_fallbacks += es.fallback ? 1 : 0;
     r_.extraction_iterations += line_[side].iterations;
@@ -136,6 +138,8 @@ const StepReport& CoupledBird::step() {
   }
   have_prev_ = true;
   lap(t0, times_.lines);
+  times_.lines -= contour_s;  // stage 3 (contours) ran inside extract_wing_line
+  times_.geometry += contour_s;
 
   // 5. flow sample: free stream + wake at the points of both lines.
   std::vector<Vec3> x, u;

@@ -71,14 +71,16 @@ struct CouplingOptions {
   std::shared_ptr<const polar::Polar> polar;  ///< AS6092 (TabulatedPolar)
 };
 
-/// Wall time of each stage, s (accumulated over all steps). `lines` holds stages 3 and 4
-/// (the contour is rebuilt inside each extraction attempt; it is ~1 % of the extraction).
+/// Wall time of each stage, s (accumulated over all steps): gait_multibody = stages 1-2,
+/// geometry = 3 (the wing contours), lines = 4 (extraction with its retries, twist, finite
+/// differences), flow_sample = 5, circulation = 6, feathers = 7 (force transfer, body drag,
+/// torques and power), multibody_step = 8, vpm_step = 9.
 struct StageTimes {
-  double gait_multibody = 0, lines = 0, flow_sample = 0, circulation = 0, feathers = 0,
-         multibody_step = 0, vpm_step = 0;
+  double gait_multibody = 0, geometry = 0, lines = 0, flow_sample = 0, circulation = 0,
+         feathers = 0, multibody_step = 0, vpm_step = 0;
   double total() const {
-    return gait_multibody + lines + flow_sample + circulation + feathers + multibody_step +
-           vpm_step;
+    return gait_multibody + geometry + lines + flow_sample + circulation + feathers +
+           multibody_step + vpm_step;
   }
 };
 

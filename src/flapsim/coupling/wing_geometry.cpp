@@ -1,6 +1,7 @@
 #include "flapsim/coupling/wing_geometry.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "flapsim/core/error.hpp"
 
@@ -67,7 +68,9 @@ geo::LiftingLine extract_wing_line(const fb::Bird& b, const multibody::Data& d, 
                                    int side, int n_points, const geo::LiftingLine* warm_start,
                                    ExtractionStats* stats) {
   ExtractionStats st;
+  const auto t0 = std::chrono::steady_clock::now();
   const geo::WingContour c = geo::build_wing_contour(wing_points(b, d, side));
+  st.contour_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   geo::ExtractionOptions o = extraction_options(b, d, q, side, n_points, nullptr);
   for (double tb : {1.0, 0.5, 0.25, 0.0, 2.0}) {
     o.tangent_baseline = tb;

@@ -49,6 +49,7 @@ geometry::ExtractionOptions extraction_options(const bird::Bird& b, const multib
 struct ExtractionStats {
   int attempts = 0;       ///< extract_lifting_line calls (1 = the first succeeded)
   bool fallback = false;  ///< none converged: re-projected first guess used (see below)
+  double contour_s = 0;   ///< wall time of the contour (geometry::build_wing_contour), s
 };
 /// Contour + extraction of one wing at the state of d / q. geometry::extract_lifting_line does
 /// not converge on every pose of the real bird (tangent_baseline 1, cold start: fails on ~half

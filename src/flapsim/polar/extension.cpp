@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "flapsim/core/error.hpp"
+
 namespace flapsim::polar {
 
 Coefficients flat_plate(const FlatPlateExtension& ext, double alpha, double cd0) {
@@ -18,8 +20,23 @@ Coefficients flat_plate(const FlatPlateExtension& ext, double alpha, double cd0)
   return r;
 }
 
+const char* extension_model_name(ExtensionModel m) {
+  return m == ExtensionModel::kHoldEdge ? "hold-edge" : "flat-plate";
+}
+
+ExtensionModel parse_extension_model(const std::string& name, const std::string& where) {
+  if (name == "flat-plate") return ExtensionModel::kFlatPlate;
+  if (name == "hold-edge") return ExtensionModel::kHoldEdge;
+  throw InputError(where, "unknown polar extension '" + name + "' (flat-plate or hold-edge)");
+}
+
 Coefficients extend(const FlatPlateExtension& ext, double alpha, double alpha_edge,
                     const Coefficients& edge, double cd0) {
+  if (ext.model == ExtensionModel::kHoldEdge) {
+    Coefficients r = edge;
+    r.alpha_extended = true;
+    return r;
+  }
   const double x = std::min(1.0, std::abs(alpha - alpha_edge) / ext.blend);
   const double sw = std::sin(0.5 * std::numbers::pi * x);
   const double w = sw * sw;

@@ -91,13 +91,19 @@ Polar::Lookup TabulatedPolar::lookup(double alpha, double re) const {
 }
 
 std::string TabulatedPolar::describe() const {
-  char buf[256];
+  char ext[96];
+  if (ext_.model == ExtensionModel::kHoldEdge)
+    std::snprintf(ext, sizeof ext, "edge coefficients held beyond the table (hold-edge)");
+  else
+    std::snprintf(ext, sizeof ext, "flat-plate extension blended over %.1f deg",
+                  ext_.blend * kRadToDeg);
+  char buf[320];
   std::snprintf(buf, sizeof buf,
                 "XFOIL tables '%s': %zu files, Re %.3g..%.3g (linear in ln Re), alpha %.1f..%.1f "
-                "deg (linear), flat-plate extension blended over %.1f deg",
+                "deg (linear), %s",
                 tables_.front().airfoil.c_str(), tables_.size(), re_min(), re_max(),
                 tables_.front().alpha.front() * kRadToDeg, tables_.front().alpha.back() * kRadToDeg,
-                ext_.blend * kRadToDeg);
+                ext);
   return buf;
 }
 

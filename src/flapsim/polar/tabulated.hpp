@@ -6,7 +6,8 @@
 // jumps near -3 deg). Between the two tables that bracket Re, linear in ln(Re) (section
 // properties vary roughly with powers of Re, so ln Re is the natural variable). At a tabulated
 // Re the table is returned exactly.
-// Beyond a table's alpha range: FlatPlateExtension (extension.hpp), counted. Re below the
+// Beyond a table's alpha range: the extension of extension.hpp (flat-plate blend by default,
+// or the held edge), counted. Re below the
 // smallest / above the largest tabulated Re: the edge table is used (no extrapolation in Re),
 // counted as re_below / re_above.
 #pragma once
