@@ -172,3 +172,51 @@ TEST(VpmSolver, DeterministicForAThreadCountAndRoundOffAcrossThreadCounts) {
     }
   EXPECT_LT(dmax, 1e-12 * amax);  // round-off (FFTW's threaded plans sum in another order)
 }
+
+TEST(VpmSolver, BoundaryLostIsTheVorticityCarriedOutOfAnUnboundedEdge) {
+  // A straight column omega_z(x, y) (uniform along the periodic z axis, y periodic too) blown
+  // by the free stream out of the unbounded low-X edge, outflow zone off. Its stretching
+  // omega_z du/dz vanishes and nu = 0, so sum alpha changes only through what leaves the grid
+  // (total_boundary_lost) and what remeshing drops (total_dropped): the budget closes to
+  // round-off. The column must really leave: most of int omega ends up in the lost total.
+  VpmOptions o;
+  o.grid.n = {32, 16, 8};
+  o.grid.h = 0.1;
+  o.grid.origin = Vec3(-1.6, -0.8, -0.4);
+  o.bc = {Boundary::Unbounded, Boundary::Periodic, Boundary::Periodic};
+  o.u_inf = Vec3(-1.0, 0.0, 0.0);
+  o.reproject = false;
+  VpmSolver s(o);
+  const double gamma = 0.05, sigma = 0.15;  // m^2/s, m: self-induced speed ~0.05 m/s << 1 m/s
+  VectorField w = make_vector_field(o.grid);
+  for (int k = 0; k < o.grid.n[2]; ++k)
+    for (int j = 0; j < o.grid.n[1]; ++j)
+      for (int i = 0; i < o.grid.n[0]; ++i) {
+        const Vec3 x = o.grid.node(i, j, k);
+        const double r2 = (x[0] + 0.6) * (x[0] + 0.6) + x[1] * x[1];
+        w.c[2][o.grid.index(i, j, k)] =
+            gamma / (kPi * sigma * sigma) * std::exp(-r2 / sigma / sigma);
+      }
+  s.add_vorticity_field(w);
+  auto sum_alpha = [&] {
+    Vec3 a = Vec3::Zero();
+    const Particles& p = s.particles();
+    for (std::size_t q = 0; q < p.size(); ++q)
+      a += Vec3(p.alpha[0][q], p.alpha[1][q], p.alpha[2][q]);
+    return a;
+  };
+  const Vec3 a0 = sum_alpha();
+  const Vec3 dropped0 = s.total_dropped();
+  Vec3 lost_steps = Vec3::Zero();
+  for (int n = 0; n < 36; ++n) lost_steps += s.step(0.05).boundary_lost;  // 1.8 m of travel
+  const Vec3 lost = s.total_boundary_lost();
+  const Vec3 budget =
+      sum_alpha() + lost + (s.total_dropped() - dropped0) + s.total_outflow_removed();
+  const double scale = a0.norm();
+  ASSERT_GT(scale,
+            0.9 * gamma * 0.1 * 0.8);  // int omega dV = Gamma * L_z (L_z = 0.8 m), discretised
+  EXPECT_NEAR((budget - a0).norm(), 0.0, 1e-12 * scale);        // conserved to round-off
+  EXPECT_NEAR((lost - lost_steps).norm(), 0.0, 1e-14 * scale);  // the per-step reports add up
+  EXPECT_GT(lost[2], 0.99 * a0[2]);                             // the column has left the grid
+  EXPECT_EQ(s.total_outflow_removed(), Vec3::Zero());
+}
