@@ -19,9 +19,11 @@ enum class Regularisation {
            ///< conserves int omega, leaves well-resolved scales (kh << 1) untouched to O((kh)^4)
 };
 
-/// Damping zone at the lower-X (downstream) end of the grid: particles there have their
-/// strength multiplied each step by exp(-dt rate r(d)), d = depth into the zone in [0, 1]
-/// (1 at the grid's first node), r(d) = sin^2(pi d / 2) (smooth onset, full rate at the end).
+/// Damping zone at the lower-X (downstream) end of the grid: each step the velocity there is
+/// damped by f = exp(-dt rate r(d)), d = depth into the zone in [0, 1] (1 at the grid's first
+/// node), r(d) = sin^2(pi d / 2) (smooth onset, full rate at the end), in vorticity form
+/// omega <- curl(f u) = f omega + grad f x u: particle strengths are multiplied by f and the
+/// closure grad f x u is added on the zone's nodes, so omega stays solenoidal.
 struct OutflowOptions {
   bool enabled = false;
   double length = 0.0;  ///< m, zone length from the grid's lower X end

@@ -394,6 +394,7 @@ struct VpmSolver::Impl {
     const bool do_reproj = opt.reproject && nstep % opt.reproject_interval == 0;
     const bool do_remesh = nstep % opt.remesh_interval == 0 || do_filter || do_reproj;
     interp.p2m(p, omega_w);
+    if (opt.outflow.enabled && opt.outflow.rate > 0) outflow_closure(dt, do_remesh, d);
     if (do_remesh) {
       if (do_filter && opt.filter_sigma > 0) st.filter4(omega_w, opt.filter_sigma, scratch);
       if (do_reproj) reproject(omega_w);
@@ -411,6 +412,64 @@ struct VpmSolver::Impl {
     diag = d;
     diag_valid = true;
     return diag;
+  }
+
+  // The particle damping alpha_p *= f(x_p) of the outflow zone makes omega non-solenoidal
+  // (div(f omega) = grad f . omega), and the next reprojection then re-closes the cut vortex
+  // lines with a global correction (vorticity of the opposite sign spread over the grid).
+  // Damping the velocity instead, omega <- curl(f u) = f omega + grad f x u, keeps
+  // div omega = f div omega + grad f . (omega - curl u) ~ 0, with a closure term grad f x u that
+  // lives in the zone only. Here it is added to the nodal vorticity (u: the last stage's
+  // velocity with the free stream; grad f = df/dx e_x), and, without a remesh this step, as
+  // particles at the nodes. It counts (negatively) in the outflow-removed vorticity.
+  void outflow_closure(double dt, bool remeshing, Diagnostics& d) {
+    const Grid& g = opt.grid;
+    const double L = opt.outflow.length, x_end = g.origin[0] + L;
+    const double dv = g.h * g.h * g.h;
+    const int n0 = g.n[0], n1 = g.n[1], n2 = g.n[2];
+    int i_end = 0;  // nodes i < i_end lie inside the zone
+    while (i_end < n0 && g.origin[0] + g.h * i_end < x_end) ++i_end;
+    std::vector<double> dfdx(i_end, 0.0);
+    for (int i = 0; i < i_end; ++i) {
+      const double depth = std::min((x_end - (g.origin[0] + g.h * i)) / L, 1.0);
+      const double sn = std::sin(0.5 * kPi * depth);
+      const double f = std::exp(-dt * opt.outflow.rate * sn * sn);
+      dfdx[i] = f * dt * opt.outflow.rate * (0.5 * kPi / L) * std::sin(kPi * depth);
+    }
+    const double uy = opt.u_inf[1], uz = opt.u_inf[2];
+    std::vector<std::array<double, 3>> slab(n2, {0, 0, 0});
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < n2; ++k) {
+      std::array<double, 3> acc{0, 0, 0};
+      for (int j = 0; j < n1; ++j)
+        for (int i = 0; i < i_end; ++i) {
+          const std::size_t id = g.index(i, j, k);
+          // grad f x u = (0, -df/dx u_z, df/dx u_y)
+          const double cy = -dfdx[i] * (u_w.c[2][id] + uz), cz = dfdx[i] * (u_w.c[1][id] + uy);
+          omega_w.c[1][id] += cy;
+          omega_w.c[2][id] += cz;
+          acc[1] += cy * dv;
+          acc[2] += cz * dv;
+        }
+      slab[k] = acc;
+    }
+    Vec3 added = Vec3::Zero();
+    for (int k = 0; k < n2; ++k)
+      for (int c = 0; c < 3; ++c) added[c] += slab[k][c];
+    if (!remeshing) {
+      for (int k = 0; k < n2; ++k)
+        for (int j = 0; j < n1; ++j)
+          for (int i = 0; i < i_end; ++i) {
+            const std::size_t id = g.index(i, j, k);
+            const double cy = -dfdx[i] * (u_w.c[2][id] + uz), cz = dfdx[i] * (u_w.c[1][id] + uy);
+            if (cy == 0.0 && cz == 0.0) continue;
+            const Vec3 x = g.node(i, j, k);
+            p.push({x[0], x[1], x[2]}, {0.0, cy * dv, cz * dv}, dv);
+          }
+      on_nodes = false;
+    }
+    d.outflow_removed -= added;
+    tot_outflow -= added;
   }
 
   void post_advection(double dt, Diagnostics& d) {

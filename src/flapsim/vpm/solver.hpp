@@ -6,12 +6,13 @@
 //   P2M (interp.hpp) -> omega on the grid (+ bound vorticity) -> u = PoissonSolver::velocity
 //   (poisson.hpp) + u_inf -> rhs = (grad u).omega_wake + nu lap omega_wake (stencil.hpp) ->
 //   M2P of u and rhs -> dx_p/dt = u, dalpha_p/dt = V_p rhs.
-// Then: outflow damping (options.outflow), removal of particles leaving an unbounded edge,
-// remeshing every remesh_interval steps (dropping particles below drop_threshold * max|alpha|),
-// the regularisation filter every filter_interval steps, reprojection every reproject_interval
-// steps (reproject.hpp), one Poisson solve of the new wake, and the diagnostics.
-// Cost per step: 3 vector Poisson solves (+1 when the bound vorticity was changed; +1 on
-// reprojection steps), 3 P2M and 3 M2P, 3 stretching/diffusion sweeps.
+// Then: outflow damping (options.outflow: omega <- curl(f u), i.e. alpha_p *= f plus the closure
+// grad f x u on the zone's nodes), removal of particles leaving an unbounded edge, remeshing every
+// remesh_interval steps (dropping particles below drop_threshold * max|alpha|), the regularisation
+// filter every filter_interval steps, reprojection every reproject_interval steps (reproject.hpp),
+// one Poisson solve of the new wake, and the diagnostics. Cost per step: 3 vector Poisson solves
+// (+1 when the bound vorticity was changed; +1 on reprojection steps), 3 P2M and 3 M2P, 3
+// stretching/diffusion sweeps.
 //
 // Bound vorticity (set_bound_vorticity): held by immersed lifting lines during the next step.
 // It is added to the grid vorticity for every velocity solve of the step (it induces velocity
