@@ -84,6 +84,82 @@ Mat3 Stencils::gradient_at(const VectorField& u, int i, int j, int k) const {
   return G;
 }
 
+namespace {
+
+// The interior of one x-row (len nodes from node index `row`; all stencils plain centred):
+// out[0..len) = |grad u|^2, out[len (1 + r) + i] = rhs_r, with the same weights and the same
+// order of operations as the general path. Written as loops over the row so that they
+// vectorise; compiled for AVX2 and baseline x86-64 (same IEEE operations, same bits).
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void interior_row(int len, std::size_t row, const VectorField& u, const VectorField& omega,
+                  double nu, const std::array<std::array<double, 5>, 3>& c1,
+                  const std::array<std::array<double, 5>, 3>& c2,
+                  const std::array<std::ptrdiff_t, 3>& sd, double* __restrict out) {
+  const double* u0 = u.c[0].data() + row;
+  const double* u1 = u.c[1].data() + row;
+  const double* u2 = u.c[2].data() + row;
+  const double* w0p = omega.c[0].data() + row;
+  const double* w1p = omega.c[1].data() + row;
+  const double* w2p = omega.c[2].data() + row;
+  double* __restrict g2o = out;
+  double* __restrict so0 = out + len;
+  double* __restrict so1 = out + 2 * len;
+  double* __restrict so2 = out + 3 * len;
+  const std::ptrdiff_t st[3] = {sd[0], sd[1], sd[2]};
+  // Local copies (registers): loads through the references could alias the outputs.
+  double k1[3][5], k2[3][5];
+  for (int c = 0; c < 3; ++c)
+    for (int t = 0; t < 5; ++t) {
+      k1[c][t] = c1[c][t];
+      k2[c][t] = c2[c][t];
+    }
+#define FLAPSIM_D(K, F, C, I)                                                          \
+  (((((0.0 + K[C][0] * F[(I)-2 * st[C]]) + K[C][1] * F[(I)-st[C]]) + K[C][2] * F[I]) + \
+    K[C][3] * F[(I) + st[C]]) +                                                        \
+   K[C][4] * F[(I) + 2 * st[C]])
+  const bool visc = nu != 0.0;
+  for (int i = 0; i < len; ++i) {
+    const double g00 = FLAPSIM_D(k1, u0, 0, i), g01 = FLAPSIM_D(k1, u0, 1, i),
+                 g02 = FLAPSIM_D(k1, u0, 2, i);
+    const double g10 = FLAPSIM_D(k1, u1, 0, i), g11 = FLAPSIM_D(k1, u1, 1, i),
+                 g12 = FLAPSIM_D(k1, u1, 2, i);
+    const double g20 = FLAPSIM_D(k1, u2, 0, i), g21 = FLAPSIM_D(k1, u2, 1, i),
+                 g22 = FLAPSIM_D(k1, u2, 2, i);
+    double g2 = 0.0;
+    g2 += g00 * g00;
+    g2 += g01 * g01;
+    g2 += g02 * g02;
+    g2 += g10 * g10;
+    g2 += g11 * g11;
+    g2 += g12 * g12;
+    g2 += g20 * g20;
+    g2 += g21 * g21;
+    g2 += g22 * g22;
+    g2o[i] = g2;
+    const double w0 = w0p[i], w1 = w1p[i], w2 = w2p[i];
+    const double s0 = g00 * w0 + g01 * w1 + g02 * w2;
+    const double s1 = g10 * w0 + g11 * w1 + g12 * w2;
+    const double s2 = g20 * w0 + g21 * w1 + g22 * w2;
+    so0[i] = s0;
+    so1[i] = s1;
+    so2[i] = s2;
+  }
+  if (visc)  // a second pass (branch-free loops vectorise), the same sum s + nu lap omega
+    for (int i = 0; i < len; ++i) {
+      so0[i] += nu * (((0.0 + FLAPSIM_D(k2, w0p, 0, i)) + FLAPSIM_D(k2, w0p, 1, i)) +
+                      FLAPSIM_D(k2, w0p, 2, i));
+      so1[i] += nu * (((0.0 + FLAPSIM_D(k2, w1p, 0, i)) + FLAPSIM_D(k2, w1p, 1, i)) +
+                      FLAPSIM_D(k2, w1p, 2, i));
+      so2[i] += nu * (((0.0 + FLAPSIM_D(k2, w2p, 0, i)) + FLAPSIM_D(k2, w2p, 1, i)) +
+                      FLAPSIM_D(k2, w2p, 2, i));
+    }
+#undef FLAPSIM_D
+}
+
+}  // namespace
+
 double Stencils::stretching_diffusion(const VectorField& u, const VectorField& omega, double nu,
                                       VectorField& rhs) const {
   for (auto& c : rhs.c) c.resize(grid_.size());
@@ -114,103 +190,75 @@ double Stencils::stretching_sweep(const VectorField& u, const VectorField& omega
     }
   }
   std::vector<double> slab_max(n2, 0.0);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n2; ++k) {
-    double mx = 0.0;
-    auto store = [&](std::size_t id, const double* s, const double* uu) {
-      if (rhs) {
-        for (int r = 0; r < 3; ++r) rhs->c[r][id] = s[r];
-      } else {
-        double* o = f6 + 6 * id;
-        for (int r = 0; r < 3; ++r) {
-          o[r] = uu[r];
-          o[3 + r] = s[r];
+#pragma omp parallel
+  {
+    std::vector<double> tmp(4 * std::size_t(std::max(n0, 4)));  // g2 and rhs of one interior row
+#pragma omp for schedule(static)
+    for (int k = 0; k < n2; ++k) {
+      double mx = 0.0;
+      auto store = [&](std::size_t id, const double* s, const double* uu) {
+        if (rhs) {
+          for (int r = 0; r < 3; ++r) rhs->c[r][id] = s[r];
+        } else {
+          double* o = f6 + 6 * id;
+          for (int r = 0; r < 3; ++r) {
+            o[r] = uu[r];
+            o[3 + r] = s[r];
+          }
         }
-      }
-    };
-    auto general = [&](int i, int j) {
-      const std::size_t id = grid_.index(i, j, k);
-      const int ii[3] = {i, j, k};
-      double G[3][3];
-      for (int c = 0; c < 3; ++c) {
-        const Axis& A = ax_[c];
-        for (int r = 0; r < 3; ++r)
-          G[r][c] = apply(u.c[r].data(), id, stride_[c], A.off[ii[c]], A.d1[ii[c]]);
-      }
-      double g2 = 0.0;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) g2 += G[r][c] * G[r][c];
-      if (!(g2 <= mx)) mx = g2;  // lets a NaN through
-      const double w0 = omega.c[0][id], w1 = omega.c[1][id], w2 = omega.c[2][id];
-      double sv[3], uu[3];
-      for (int r = 0; r < 3; ++r) {
-        double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;  // (omega . grad) u_r
-        if (nu != 0.0) {
-          double lap = 0.0;
-          for (int c = 0; c < 3; ++c)
-            lap += apply(omega.c[r].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d2[ii[c]]);
-          s += nu * lap;
-        }
-        sv[r] = s;
-        uu[r] = u.c[r][id];
-      }
-      store(id, sv, uu);
-    };
-    const bool kin = fast && k >= 2 && k <= n2 - 3;
-    for (int j = 0; j < n1; ++j) {
-      if (!(kin && j >= 2 && j <= n1 - 3)) {
-        for (int i = 0; i < n0; ++i) general(i, j);
-        continue;
-      }
-      for (int i = 0; i < 2; ++i) general(i, j);
-      const std::size_t row = grid_.index(0, j, k);
-      for (int i = 2; i <= n0 - 3; ++i) {
-        const std::size_t id = row + std::size_t(i);
+      };
+      auto general = [&](int i, int j) {
+        const std::size_t id = grid_.index(i, j, k);
+        const int ii[3] = {i, j, k};
         double G[3][3];
         for (int c = 0; c < 3; ++c) {
-          const std::ptrdiff_t st = sd[c];
-          for (int r = 0; r < 3; ++r) {
-            const double* f = u.c[r].data() + id;
-            double s = 0.0;
-            s += c1[c][0] * f[-2 * st];
-            s += c1[c][1] * f[-st];
-            s += c1[c][2] * f[0];
-            s += c1[c][3] * f[st];
-            s += c1[c][4] * f[2 * st];
-            G[r][c] = s;
-          }
+          const Axis& A = ax_[c];
+          for (int r = 0; r < 3; ++r)
+            G[r][c] = apply(u.c[r].data(), id, stride_[c], A.off[ii[c]], A.d1[ii[c]]);
         }
         double g2 = 0.0;
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) g2 += G[r][c] * G[r][c];
-        if (!(g2 <= mx)) mx = g2;
+        if (!(g2 <= mx)) mx = g2;  // lets a NaN through
         const double w0 = omega.c[0][id], w1 = omega.c[1][id], w2 = omega.c[2][id];
         double sv[3], uu[3];
         for (int r = 0; r < 3; ++r) {
-          double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;
+          double s = G[r][0] * w0 + G[r][1] * w1 + G[r][2] * w2;  // (omega . grad) u_r
           if (nu != 0.0) {
-            const double* f = omega.c[r].data() + id;
             double lap = 0.0;
-            for (int c = 0; c < 3; ++c) {
-              const std::ptrdiff_t st = sd[c];
-              double t = 0.0;
-              t += c2[c][0] * f[-2 * st];
-              t += c2[c][1] * f[-st];
-              t += c2[c][2] * f[0];
-              t += c2[c][3] * f[st];
-              t += c2[c][4] * f[2 * st];
-              lap += t;
-            }
+            for (int c = 0; c < 3; ++c)
+              lap += apply(omega.c[r].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d2[ii[c]]);
             s += nu * lap;
           }
           sv[r] = s;
           uu[r] = u.c[r][id];
         }
         store(id, sv, uu);
+      };
+      const bool kin = fast && k >= 2 && k <= n2 - 3;
+      for (int j = 0; j < n1; ++j) {
+        if (!(kin && j >= 2 && j <= n1 - 3)) {
+          for (int i = 0; i < n0; ++i) general(i, j);
+          continue;
+        }
+        for (int i = 0; i < 2; ++i) general(i, j);
+        const std::size_t row = grid_.index(0, j, k) + 2;
+        const int len = n0 - 4;
+        interior_row(len, row, u, omega, nu, c1, c2, sd, tmp.data());
+        const double* g2 = tmp.data();
+        for (int i = 0; i < len; ++i)
+          if (!(g2[i] <= mx)) mx = g2[i];  // same order as the general path: lets a NaN through
+        const double* sr[3] = {tmp.data() + len, tmp.data() + 2 * len, tmp.data() + 3 * len};
+        for (int i = 0; i < len; ++i) {
+          const std::size_t id = row + std::size_t(i);
+          const double sv[3] = {sr[0][i], sr[1][i], sr[2][i]};
+          const double uu[3] = {u.c[0][id], u.c[1][id], u.c[2][id]};
+          store(id, sv, uu);
+        }
+        for (int i = std::max(2, n0 - 2); i < n0; ++i) general(i, j);
       }
-      for (int i = std::max(2, n0 - 2); i < n0; ++i) general(i, j);
+      slab_max[k] = mx;
     }
-    slab_max[k] = mx;
   }
   double mx = 0.0;
   for (double v : slab_max)
