@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "flapsim/core/error.hpp"
 #include "flapsim/coupling/step.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/polar/tabulated.hpp"
@@ -179,6 +180,53 @@ TEST(WingGeometry, AreaIndependentOfPointCount) {
   const double s24 = area(24), s48 = area(48);
   EXPECT_NEAR(s24 / s48, 1.0, 0.02);
   EXPECT_GT(s48, 0.05);  // an ibis wing is ~0.1 m^2 (span 1.4 m, chord ~0.15 m)
+}
+
+// The root section of geometry::extract_lifting_line pivots on the shoulder (d_0 > 0) or on the
+// trailing root point (d_0 < 0); from the first guess d_0 = 0 the solver only sees the first
+// branch. Cold extractions (tangent baseline 1, 20 points) of the right wing over a period of
+// the figure-6 gait, t = -T/75 (the pose before the run's first step) to 74 T/75: without the
+// root retries 46 of 76 fail, with them 32 (measured; asserted: >= 10 fewer, <= 32; the rest are
+// upstroke poses whose second section would need a leading edge inboard of the shoulder,
+// docs/coupling.md). The first-step pose must converge (its fallback line was ~1 cm off and gave
+// the first step ~3 m/s of spurious velocity), and retries must not make any pose worse.
+TEST(WingGeometry, RootRetriesConvergeMorePoses) {
+  const fb::Bird b = fb::build_bird(fb::BirdSpec{});
+  const fb::Gait g(figure6(), {}, 0.25, -1.0);
+  const auto motion = fb::gait_motion(b, g, g);
+  multibody::State s(b.model);
+  VecX qdd = VecX::Zero(b.model.nq);
+  motion(0.0, s.q, s.qd, qdd);
+  fb::settle_feathers(b, s);
+  multibody::Data d(b.model);
+  int fail_without = 0, fail_with = 0;
+  for (int i = -1; i < 75; ++i) {
+    motion(i * 0.25 / 75, s.q, s.qd, qdd);
+    multibody::forward_kinematics(b.model, s.q, d);
+    const auto contour = geometry::build_wing_contour(wing_points(b, d, 0));
+    auto o = extraction_options(b, d, s.q, 0, 20, nullptr);
+    bool ok_with = true, ok_without = true;
+    try {
+      const auto L = geometry::extract_lifting_line(contour, o);
+      EXPECT_LE(L.max_residual, o.tolerance);
+    } catch (const RunError&) {
+      ok_with = false;
+    }
+    o.root_start = 0.0;
+    try {
+      geometry::extract_lifting_line(contour, o);
+    } catch (const RunError&) {
+      ok_without = false;
+    }
+    fail_with += !ok_with;
+    fail_without += !ok_without;
+    EXPECT_TRUE(ok_with || !ok_without) << "pose " << i << ": the retries lost a converged line";
+    if (i == -1) {
+      EXPECT_TRUE(ok_with) << "the run's first pose (t = -T/75)";
+    }
+  }
+  EXPECT_GE(fail_without, fail_with + 10);  // measured 46 vs 32
+  EXPECT_LE(fail_with, 32);
 }
 
 }  // namespace

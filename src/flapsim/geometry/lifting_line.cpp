@@ -262,15 +262,20 @@ LiftingLine extract_lifting_line(const WingContour& contour, const ExtractionOpt
     total += solve(contour, u, baseline, options.tolerance, options.max_iterations, d, s);
     done = max_abs(s.r) <= options.tolerance;
   }
-  if (!done) {
-    // Grid sequencing: solve on 5, 9, 17, ... uniform points (from the paper's first guess d = 0
-    // on the coarsest), interpolate each solution to the next level as its starting point, and
-    // finish on the requested distribution.
+  // Grid sequencing: solve on 5, 9, 17, ... uniform points (from the paper's first guess d = 0
+  // on the coarsest), interpolate each solution to the next level as its starting point, and
+  // finish on the requested distribution. The root unknown d_0 enters through |d_0| (the root
+  // section pivots on the shoulder for d_0 > 0 and on the trailing root point for d_0 < 0), so
+  // from d_0 = 0 the finite-difference Jacobian sees only the d_0 > 0 branch; if that start
+  // fails, the sequence is repeated with the root started on the other branch (d_0 = -h_0).
+  for (const double d0 : {0.0, -options.root_start, options.root_start}) {
+    if (done) break;
     std::vector<std::vector<double>> levels;
     for (int n = 5; n < static_cast<int>(u.size()); n = 2 * n - 1)
       levels.push_back(uniform_distribution(n));
     levels.push_back(u);
     d = VecX::Zero(static_cast<Eigen::Index>(levels.front().size()) - 1);
+    d[0] = d0;
     for (std::size_t l = 0; l < levels.size(); ++l) {
       if (l > 0) d = interpolate_d(levels[l - 1], d, levels[l]);
       const bool last = l + 1 == levels.size();
@@ -278,6 +283,8 @@ LiftingLine extract_lifting_line(const WingContour& contour, const ExtractionOpt
       const double tol = last ? options.tolerance : std::max(options.tolerance, 1e-6);
       total += solve(contour, levels[l], baseline, tol, options.max_iterations, d, s);
     }
+    done = max_abs(s.r) <= options.tolerance;
+    if (options.root_start <= 0.0) break;
   }
   const double res = max_abs(s.r);
   if (!(res <= options.tolerance)) {

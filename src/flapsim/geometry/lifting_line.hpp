@@ -61,6 +61,10 @@ struct ExtractionOptions {
   int max_iterations = 100;          // Levenberg-Marquardt iterations per grid level
   double tangent_baseline = 1.0;     // tangent secant length / local chord, >= 0 (see above)
   TwistFunction twist;               // optional
+  // Cold-start retries of the root section (see lifting_line.cpp): if the first guess d = 0
+  // does not converge, start again with d_0 = -root_start, then +root_start (normalised arc
+  // length; 0 disables the retries).
+  double root_start = 0.02;
   // Optional warm start (e.g. the previous time step's line of the same wing): its sections,
   // interpolated in u, start the solver on the requested distribution directly; if that fails
   // to converge, the extraction starts again from the first guess. Not owned; may be null.
