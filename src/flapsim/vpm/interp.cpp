@@ -372,7 +372,9 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
   const int nblocks = (nz + m - 1) / m;
   block_of_.resize(np);
   block_start_.assign(static_cast<std::size_t>(nblocks) + 1, 0);
-  for (std::size_t q = 0; q < np; ++q) {
+  const long long npl = static_cast<long long>(np);
+#pragma omp parallel for schedule(static)
+  for (long long q = 0; q < npl; ++q) {
     const double s = (p.x[2][q] - grid_.origin[2]) / grid_.h;
     int i0 = static_cast<int>(std::floor(s)) - (m / 2 - 1);
     if (periodic_[2]) {
@@ -381,10 +383,9 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
     } else {
       i0 = std::clamp(i0, 0, nz - 1);
     }
-    const int b = i0 / m;
-    block_of_[q] = b;
-    ++block_start_[static_cast<std::size_t>(b) + 1];
+    block_of_[q] = i0 / m;
   }
+  for (std::size_t q = 0; q < np; ++q) ++block_start_[static_cast<std::size_t>(block_of_[q]) + 1];
   for (int b = 0; b < nblocks; ++b) block_start_[b + 1] += block_start_[b];
   order_.resize(np);
   {

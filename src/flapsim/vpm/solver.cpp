@@ -77,6 +77,7 @@ struct VpmSolver::Impl {
   bool on_nodes = false;
   std::vector<std::size_t> node_of;
   std::vector<double> scratch;
+  std::vector<char> keep;  // post_advection: particle still inside the grid
   std::vector<double> f6;  // stage velocity (no u_inf) and rhs interleaved per node (6 values)
   ScalarField div_scratch, phi_scratch;
   double t = 0.0;
@@ -338,9 +339,9 @@ struct VpmSolver::Impl {
     FLAPSIM_CHECK(dt > 0 && std::isfinite(dt), "time step must be positive");
     const long this_step = nstep + 1;
     const std::size_t np = p.size();
-    for (int c = 0; c < 3; ++c) {
-      qx[c].assign(np, 0.0);
-      qa[c].assign(np, 0.0);
+    for (int c = 0; c < 3; ++c) {  // (the first stage overwrites qx, qa: A_1 = 0)
+      qx[c].resize(np);
+      qa[c].resize(np);
       up[c].resize(np);
       rp[c].resize(np);
     }
@@ -369,6 +370,16 @@ struct VpmSolver::Impl {
         const double* u = up[c].data();
         const double* r = rp[c].data();
         const double* v = p.vol.data();
+        if (s == 0) {  // A = 0: q = dt f (the same values as 0 q + dt f with q = 0)
+#pragma omp parallel for schedule(static)
+          for (long long q = 0; q < n; ++q) {
+            qxc[q] = dt * (u[q] + uinf);
+            x[q] += B * qxc[q];
+            qac[q] = dt * v[q] * r[q];
+            al[q] += B * qac[q];
+          }
+          continue;
+        }
 #pragma omp parallel for schedule(static)
         for (long long q = 0; q < n; ++q) {
           qxc[q] = A * qxc[q] + dt * (u[q] + uinf);
@@ -492,25 +503,42 @@ struct VpmSolver::Impl {
       d.outflow_removed = removed;
       tot_outflow += removed;
     }
-    // Periodic wrap; deletion of particles whose support leaves an unbounded edge.
-    std::size_t w = 0;
-    Vec3 lost = Vec3::Zero();
-    for (std::size_t q = 0; q < np; ++q) {
+    // Periodic wrap; deletion of particles whose support leaves an unbounded edge. A parallel
+    // pass wraps and flags; the (serial, order-keeping) compaction runs only if some left.
+    const long long n = static_cast<long long>(np);
+    keep.resize(np);
+    bool finite = true;
+    long long left = 0;
+#pragma omp parallel for schedule(static) reduction(&& : finite) reduction(+ : left)
+    for (long long q = 0; q < n; ++q) {
       if (!std::isfinite(p.x[0][q] + p.x[1][q] + p.x[2][q] + p.alpha[0][q] + p.alpha[1][q] +
                          p.alpha[2][q]))
-        throw RunError(nstep, "particles", "non-finite position or strength");
+        finite = false;
       std::array<double, 3> x{p.x[0][q], p.x[1][q], p.x[2][q]};
-      for (int a = 0; a < 3; ++a) x[a] = interp.wrap(a, x[a]);
-      if (!interp.inside(x)) {
-        for (int c = 0; c < 3; ++c) lost[c] += p.alpha[c][q];
-        continue;
-      }
       for (int a = 0; a < 3; ++a) {
-        p.x[a][w] = x[a];
-        p.alpha[a][w] = p.alpha[a][q];
+        x[a] = interp.wrap(a, x[a]);
+        p.x[a][q] = x[a];
       }
-      p.vol[w] = p.vol[q];
-      ++w;
+      keep[q] = interp.inside(x);
+      if (!keep[q]) ++left;
+    }
+    if (!finite) throw RunError(nstep, "particles", "non-finite position or strength");
+    std::size_t w = np;
+    Vec3 lost = Vec3::Zero();
+    if (left > 0) {
+      w = 0;
+      for (std::size_t q = 0; q < np; ++q) {
+        if (!keep[q]) {
+          for (int c = 0; c < 3; ++c) lost[c] += p.alpha[c][q];
+          continue;
+        }
+        for (int a = 0; a < 3; ++a) {
+          p.x[a][w] = p.x[a][q];
+          p.alpha[a][w] = p.alpha[a][q];
+        }
+        p.vol[w] = p.vol[q];
+        ++w;
+      }
     }
     if (w != np) p.resize(w);
     d.boundary_lost = lost;
