@@ -208,7 +208,7 @@ TEST(VpmSolver, BoundaryLostIsTheVorticityCarriedOutOfAnUnboundedEdge) {
   const Vec3 a0 = sum_alpha();
   const Vec3 dropped0 = s.total_dropped();
   Vec3 lost_steps = Vec3::Zero();
-  for (int n = 0; n < 36; ++n) lost_steps += s.step(0.05).boundary_lost;  // 1.8 m of travel
+  for (int n = 0; n < 18; ++n) lost_steps += s.step(0.1).boundary_lost;  // 1.8 m, one cell a step
   const Vec3 lost = s.total_boundary_lost();
   const Vec3 budget =
       sum_alpha() + lost + (s.total_dropped() - dropped0) + s.total_outflow_removed();
