@@ -11,6 +11,9 @@ its sections), OUTDIR/summary.json (weight, body drag), and writes into OUTDIR/p
                        t/T = 0 is mid-downstroke, downstroke shaded
   coupling_wing.png    the right wing with its lifting line and sections at evenly spaced times
                        of the last period, top and rear views (cf. fig. 4)
+  coupling_alpha.png   angle of attack along the span at mid-down/upstroke (line_points.csv)
+If OUTDIR/timeseries_refined.csv exists (`flapsim validate ibis-fixed`: the h / 1.5 run), its
+last period is drawn dashed in coupling_forces.png.
 Frame I: X forward, Y right wing, Z down (drawn with up = -Z). Debian python3-matplotlib (Agg).
 """
 import csv
@@ -58,12 +61,18 @@ def headline(out):
     return s
 
 
-def plot_forces(out, d):
+def plot_forces(out, d, fine=None):
     idx = last_period(d)
     if not idx:
         return
     t0 = math.floor(d["t_over_T"][idx[0]] + 1e-9)
     ph = [d["t_over_T"][i] - t0 for i in idx]
+    fidx, fph = [], []
+    if fine:
+        fidx = last_period(fine)
+        if fidx:
+            f0 = math.floor(fine["t_over_T"][fidx[0]] + 1e-9)
+            fph = [fine["t_over_T"][i] - f0 for i in fidx]
     h = headline(out)
     weight = h.get("weight_N", 11.77)
     drag = h.get("body_drag_N", 0.369)
@@ -74,8 +83,14 @@ def plot_forces(out, d):
         ([d["MY_cog_Nm"][i] for i in idx], "$M_Y$ about CoG (N m)", None, None),
         ([d["P_W"][i] for i in idx], "power both wings (W)", None, None),
     ]
-    for a, (y, lab, ref, reflab) in zip(ax, series):
-        a.plot(ph, y, "b-", label="lifting line")
+    keys = [("FZ_N", -1.0), ("FX_N", 1.0), ("MY_cog_Nm", 1.0), ("P_W", 1.0)]
+    for a, (y, lab, ref, reflab), (key, sgn) in zip(ax, series, keys):
+        a.plot(ph, y, "b-", label="lifting line, h" if fidx else "lifting line")
+        if fidx:
+            a.plot(fph, [sgn * fine[key][i] for i in fidx], "r--", lw=1.0, label="h / 1.5")
+        if key == "P_W" and "P_aero_W" in d:
+            a.plot(ph, [d["P_aero_W"][i] for i in idx], "g:", lw=1.0,
+                   label="work on the air $-\\sum F_k \\cdot v_k$, h")
         if ref is not None:
             a.axhline(ref, color="k", ls="--", lw=0.8, label=reflab)
         a.axhline(0, color="grey", lw=0.5)
@@ -132,13 +147,47 @@ def plot_wing(out):
     plt.close(fig)
 
 
+def plot_alpha(out):
+    """coupling_alpha.png: angle of attack along the right wing's span at mid-downstroke and
+    mid-upstroke of the last period (line_points.csv): the solver's (with the induced velocity),
+    the quasi-steady estimate (free stream minus the point's velocity) and the geometric
+    incidence; the polar tables' range (-10..16 deg) shaded."""
+    path = os.path.join(out, "line_points.csv")
+    if not os.path.exists(path):
+        return
+    d = read_csv(path)
+    times = sorted(set(d["t_over_T"]))
+    if not times:
+        return
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    for a, target, name in ((ax[0], 0.0, "mid-downstroke"), (ax[1], 0.5, "mid-upstroke")):
+        t = min(times, key=lambda x: abs((x % 1.0) - target))
+        idx = [i for i, x in enumerate(d["t_over_T"]) if x == t and d["side"][i] == 0]
+        eta = [d["eta_root_to_tip"][i] for i in idx]
+        a.axhspan(-10, 16, color="0.9", zorder=0, label="AS6092 tables")
+        a.plot(eta, [d["alpha_deg"][i] for i in idx], "b.-", label="solver (with induced)")
+        a.plot(eta, [d["alpha_qs_deg"][i] for i in idx], "r.--", label="quasi-steady (no induced)")
+        a.plot(eta, [d["alpha_geo_deg"][i] for i in idx], "k:", label="geometric incidence")
+        a.set_xlabel("span fraction along the line (root 0, tip 1)")
+        a.set_title("%s (t/T = %.3f)" % (name, t))
+        a.set_ylim(-60, 60)
+    ax[0].set_ylabel("angle of attack (deg)")
+    ax[0].legend(fontsize=7, loc="upper left")
+    fig.suptitle("Right wing: angle of attack along the lifting line")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "plots", "coupling_alpha.png"), dpi=120)
+    plt.close(fig)
+
+
 def main():
     out = sys.argv[1]
     os.makedirs(os.path.join(out, "plots"), exist_ok=True)
     ts = os.path.join(out, "timeseries.csv")
+    fine = os.path.join(out, "timeseries_refined.csv")
     if os.path.exists(ts):
-        plot_forces(out, read_csv(ts))
+        plot_forces(out, read_csv(ts), read_csv(fine) if os.path.exists(fine) else None)
     plot_wing(out)
+    plot_alpha(out)
 
 
 if __name__ == "__main__":
