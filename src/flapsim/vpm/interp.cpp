@@ -113,9 +113,9 @@ struct RowOffsets {
 template <int M>
 struct PointStencil {
   std::size_t base;
+  int i0, j0, k0;
   double wx[M], wyz[M * M];
   bool set(Kernel kernel, const Grid& g, const double* s) {
-    int i0, j0, k0;
     double wy[M], wz[M];
     if (!axis_stencil<M>(kernel, s[0], g.n[0], i0, wx) ||
         !axis_stencil<M>(kernel, s[1], g.n[1], j0, wy) ||
@@ -164,22 +164,33 @@ inline void gather_interleaved(const PointStencil<M>& ps, const RowOffsets<M>& r
   for (int c = 0; c < nfr; ++c) acc[c] = a[c];
 }
 
-template <int M>
-inline void scatter_interior(const PointStencil<M>& ps, const RowOffsets<M>& rows, const double* a,
-                             double* __restrict o0, double* __restrict o1, double* __restrict o2) {
-  for (int r = 0; r < M * M; ++r) {
-    const double wyz = ps.wyz[r];
-    const double b0 = a[0] * wyz, b1 = a[1] * wyz, b2 = a[2] * wyz;
-    const std::size_t row = ps.base + rows.off[r];
-    double* __restrict r0 = o0 + row;
-    double* __restrict r1 = o1 + row;
-    double* __restrict r2 = o2 + row;
-    for (int ii = 0; ii < M; ++ii) {
-      r0[ii] += ps.wx[ii] * b0;
-      r1[ii] += ps.wx[ii] * b1;
-      r2[ii] += ps.wx[ii] * b2;
-    }
+// P2M target: the three components interleaved per node, z-planes `plane` nodes apart (n0 n1
+// plus padding). Interleaving keeps a stencil row of the three components in two cache lines,
+// and the padding keeps the stencil's z-rows out of the same cache sets: with the grid's own
+// layout the 4 z-rows x 3 component arrays of a row sit at addresses equal modulo 4 KiB
+// (n0 n1 8 B is a multiple of 4 KiB), twelve lines competing for the eight ways of an L1 set.
+struct Scatter3 {
+  double* s3;  // 3 * plane * n2 values
+  std::size_t n0, plane;
+  std::size_t node(int i, int j, int k) const {
+    return std::size_t(i) + n0 * std::size_t(j) + plane * std::size_t(k);
   }
+};
+
+template <int M>
+inline void scatter_interior(const PointStencil<M>& ps, const Scatter3& t, const double* a) {
+  const std::size_t base = 3 * t.node(ps.i0, ps.j0, ps.k0);
+  for (int kk = 0; kk < M; ++kk)
+    for (int jj = 0; jj < M; ++jj) {
+      const double wyz = ps.wyz[jj + M * kk];
+      const double b0 = a[0] * wyz, b1 = a[1] * wyz, b2 = a[2] * wyz;
+      double* __restrict row = t.s3 + base + 3 * (t.plane * kk + t.n0 * jj);
+      for (int ii = 0; ii < M; ++ii) {
+        row[3 * ii] += ps.wx[ii] * b0;
+        row[3 * ii + 1] += ps.wx[ii] * b1;
+        row[3 * ii + 2] += ps.wx[ii] * b2;
+      }
+    }
 }
 
 // P2M scatter of the particles, block by block in the z-block order `order` (block_start:
@@ -187,10 +198,9 @@ inline void scatter_interior(const PointStencil<M>& ps, const RowOffsets<M>& row
 FLAPSIM_VPM_SIMD_CLONES
 void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kernel,
                  const Particles& p, const std::size_t* order, const std::size_t* block_start,
-                 int nblocks, bool phased, double inv_h3, double* o0, double* o1, double* o2) {
+                 int nblocks, bool phased, double inv_h3, const Scatter3& t) {
   const int m = kernel_support(kernel);
-  const RowOffsets<4> rows4(g);
-  const RowOffsets<6> rows6(g);
+  const std::size_t n01 = std::size_t(g.n[0]) * std::size_t(g.n[1]);
   auto scatter_block = [&](int b) __attribute__((always_inline)) {  // inlined into each clone
     double w[216];
     std::size_t id[216];
@@ -205,21 +215,23 @@ void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kern
                             (p.x[2][q] - g.origin[2]) / g.h};
       const double av[3] = {a0, a1, a2};
       if (m == 4 && ps4.set(kernel, g, sg)) {
-        scatter_interior<4>(ps4, rows4, av, o0, o1, o2);
+        scatter_interior<4>(ps4, t, av);
         continue;
       }
       if (m == 6 && ps6.set(kernel, g, sg)) {
-        scatter_interior<6>(ps6, rows6, av, o0, o1, o2);
+        scatter_interior<6>(ps6, t, av);
         continue;
       }
       if (m == 4)
         point_stencil<4>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
       else
         point_stencil<6>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
-      for (int t = 0; t < m3; ++t) {
-        o0[id[t]] += w[t] * a0;
-        o1[id[t]] += w[t] * a1;
-        o2[id[t]] += w[t] * a2;
+      for (int q3 = 0; q3 < m3; ++q3) {
+        const std::size_t kz = id[q3] / n01, rem = id[q3] - kz * n01;
+        double* v = t.s3 + 3 * (rem + t.plane * kz);
+        v[0] += w[q3] * a0;
+        v[1] += w[q3] * a1;
+        v[2] += w[q3] * a2;
       }
     }
   };
@@ -360,9 +372,8 @@ bool Interpolator::inside(const std::array<double, 3>& x) const {
 
 void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) {
   const std::size_t nn = static_cast<std::size_t>(grid_.n[0]) * grid_.n[1] * grid_.n[2];
-  for (int c = 0; c < 3; ++c) {
-    if (!accumulate || omega.c[c].size() != nn) omega.c[c].assign(nn, 0.0);
-  }
+  for (int c = 0; c < 3; ++c)  // (without accumulate the unpack below overwrites every node)
+    if (omega.c[c].size() != nn) omega.c[c].assign(nn, 0.0);
   const int m = kernel_support(kernel_);
   const int nz = grid_.n[2];
   const std::size_t np = p.size();
@@ -397,8 +408,37 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
   // next block), except through the periodic wrap when the blocks do not tile the period evenly:
   // then everything runs serially (still one fixed order).
   const bool phased = !(periodic_[2] && (nz % m != 0 || nblocks % 2 != 0)) && nblocks > 1;
+  const std::size_t n0 = std::size_t(grid_.n[0]), n01 = n0 * std::size_t(grid_.n[1]);
+  std::size_t plane = n01;
+  if ((plane * sizeof(double)) % 4096 < 512) plane += 8;  // off multiples of 4 KiB
+  scatter3_.resize(3 * plane * std::size_t(nz));
+  double* s3 = scatter3_.data();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k) std::fill_n(s3 + 3 * plane * std::size_t(k), 3 * n01, 0.0);
   p2m_scatter(grid_, periodic_, kernel_, p, order_.data(), block_start_.data(), nblocks, phased,
-              inv_h3, omega.c[0].data(), omega.c[1].data(), omega.c[2].data());
+              inv_h3, Scatter3{s3, n0, plane});
+  // Unpack (omega = or += the scattered sums, node by node: the same sums in the same order).
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nz; ++k) {
+    const double* src = s3 + 3 * plane * std::size_t(k);
+    const std::size_t off = n01 * std::size_t(k);
+    double* w0 = omega.c[0].data() + off;
+    double* w1 = omega.c[1].data() + off;
+    double* w2 = omega.c[2].data() + off;
+    if (accumulate) {
+      for (std::size_t i = 0; i < n01; ++i) {
+        w0[i] += src[3 * i];
+        w1[i] += src[3 * i + 1];
+        w2[i] += src[3 * i + 2];
+      }
+    } else {
+      for (std::size_t i = 0; i < n01; ++i) {
+        w0[i] = src[3 * i];
+        w1[i] = src[3 * i + 1];
+        w2[i] = src[3 * i + 2];
+      }
+    }
+  }
 }
 
 void Interpolator::m2p(const std::vector<const double*>& fields,

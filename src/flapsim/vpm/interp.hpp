@@ -60,6 +60,7 @@ class Interpolator {
   std::vector<std::size_t> order_;
   std::vector<std::size_t> block_start_;
   std::vector<int> block_of_;
+  std::vector<double> scatter3_;  // P2M target: interleaved components, padded z-planes
 };
 
 }  // namespace flapsim::vpm
