@@ -164,6 +164,43 @@ inline void gather_interleaved(const PointStencil<M>& ps, const RowOffsets<M>& r
   for (int c = 0; c < nfr; ++c) acc[c] = a[c];
 }
 
+// M4' and six interleaved fields (the stage M2P), written out so that the compiler packs the
+// six components of a node into vector registers (the generic loop vectorised across nodes
+// with shuffles): the same operations in the same order as the generic version.
+template <>
+inline void gather_interleaved<4, 6>(const PointStencil<4>& ps, const RowOffsets<4>& rows,
+                                     const double* f, int, double* acc) {
+  double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
+  for (int r = 0; r < 16; ++r) {
+    const double* row = f + 6 * (ps.base + rows.off[r]);
+    double t0 = 0, t1 = 0, t2 = 0, t3 = 0, t4 = 0, t5 = 0;
+#pragma GCC unroll 4
+    for (int ii = 0; ii < 4; ++ii) {
+      const double w = ps.wx[ii];
+      const double* v = row + 6 * ii;
+      t0 += w * v[0];
+      t1 += w * v[1];
+      t2 += w * v[2];
+      t3 += w * v[3];
+      t4 += w * v[4];
+      t5 += w * v[5];
+    }
+    const double wr = ps.wyz[r];
+    a0 += wr * t0;
+    a1 += wr * t1;
+    a2 += wr * t2;
+    a3 += wr * t3;
+    a4 += wr * t4;
+    a5 += wr * t5;
+  }
+  acc[0] = a0;
+  acc[1] = a1;
+  acc[2] = a2;
+  acc[3] = a3;
+  acc[4] = a4;
+  acc[5] = a5;
+}
+
 // P2M target: the three components interleaved per node, z-planes `plane` nodes apart (n0 n1
 // plus padding). Interleaving keeps a stencil row of the three components in two cache lines,
 // and the padding keeps the stencil's z-rows out of the same cache sets: with the grid's own
