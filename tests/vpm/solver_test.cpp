@@ -173,13 +173,17 @@ TEST(VpmSolver, DeterministicForAThreadCountAndRoundOffAcrossThreadCounts) {
   EXPECT_LT(dmax, 1e-12 * amax);  // round-off (FFTW's threaded plans sum in another order)
 }
 
-TEST(VpmSolver, BoundaryLostIsTheVorticityCarriedOutOfAnUnboundedEdge) {
-  // A straight column omega_z(x, y) (uniform along the periodic z axis, y periodic too) blown
-  // by the free stream out of the unbounded low-X edge, outflow zone off. Its stretching
-  // omega_z du/dz vanishes and nu = 0, so sum alpha changes only through what leaves the grid
-  // (total_boundary_lost) and what remeshing drops (total_dropped): the budget closes to
-  // round-off. The column must really leave: most of int omega ends up in the lost total.
-  VpmOptions o;
+namespace {
+
+// A straight column omega_z(x, y) (uniform along the periodic z axis, y periodic too) blown by
+// the free stream (-1 m/s) towards the unbounded low-X edge for 18 steps of one cell. Its
+// stretching omega_z du/dz vanishes and nu = 0, so sum alpha changes only through what leaves
+// the grid, what remeshing drops and what the outflow zone removes: the budget must close to
+// round-off.
+struct ColumnRun {
+  Vec3 a0, budget, lost, lost_steps, outflow;
+};
+ColumnRun blow_column_out(VpmOptions o) {
   o.grid.n = {32, 16, 8};
   o.grid.h = 0.1;
   o.grid.origin = Vec3(-1.6, -0.8, -0.4);
@@ -205,18 +209,45 @@ TEST(VpmSolver, BoundaryLostIsTheVorticityCarriedOutOfAnUnboundedEdge) {
       a += Vec3(p.alpha[0][q], p.alpha[1][q], p.alpha[2][q]);
     return a;
   };
-  const Vec3 a0 = sum_alpha();
+  ColumnRun r;
+  r.a0 = sum_alpha();
   const Vec3 dropped0 = s.total_dropped();
-  Vec3 lost_steps = Vec3::Zero();
-  for (int n = 0; n < 18; ++n) lost_steps += s.step(0.1).boundary_lost;  // 1.8 m, one cell a step
-  const Vec3 lost = s.total_boundary_lost();
-  const Vec3 budget =
-      sum_alpha() + lost + (s.total_dropped() - dropped0) + s.total_outflow_removed();
-  const double scale = a0.norm();
-  ASSERT_GT(scale,
-            0.9 * gamma * 0.1 * 0.8);  // int omega dV = Gamma * L_z (L_z = 0.8 m), discretised
-  EXPECT_NEAR((budget - a0).norm(), 0.0, 1e-12 * scale);        // conserved to round-off
-  EXPECT_NEAR((lost - lost_steps).norm(), 0.0, 1e-14 * scale);  // the per-step reports add up
-  EXPECT_GT(lost[2], 0.99 * a0[2]);                             // the column has left the grid
-  EXPECT_EQ(s.total_outflow_removed(), Vec3::Zero());
+  r.lost_steps = Vec3::Zero();
+  for (int n = 0; n < 18; ++n) r.lost_steps += s.step(0.1).boundary_lost;  // 1.8 m
+  r.lost = s.total_boundary_lost();
+  r.outflow = s.total_outflow_removed();
+  r.budget = sum_alpha() + r.lost + (s.total_dropped() - dropped0) + r.outflow;
+  return r;
+}
+
+}  // namespace
+
+TEST(VpmSolver, BoundaryLostIsTheVorticityCarriedOutOfAnUnboundedEdge) {
+  // Outflow zone off: what leaves is int omega, and it goes into total_boundary_lost().
+  const ColumnRun r = blow_column_out(VpmOptions{});
+  // int omega_z dV = Gamma L_z = 0.05 * 0.8 m^3/s; the sampled Gaussian sums to it closely.
+  ASSERT_NEAR(r.a0[2], 0.04, 1e-3 * 0.04);
+  const double scale = r.a0.norm();
+  EXPECT_NEAR((r.budget - r.a0).norm(), 0.0, 1e-12 * scale);        // conserved to round-off
+  EXPECT_NEAR((r.lost - r.lost_steps).norm(), 0.0, 1e-14 * scale);  // per-step reports add up
+  EXPECT_GT(r.lost[2], 0.99 * r.a0[2]);                             // the column has left
+  EXPECT_EQ(r.outflow, Vec3::Zero());
+}
+
+TEST(VpmSolver, OutflowZoneBudgetClosesWithAndWithoutRemeshing) {
+  // The same column through a 1 m outflow zone: strengths damped by f and the closure
+  // grad f x u added on the zone's nodes (into the remeshed field, or as particles on the steps
+  // without remeshing); both count in total_outflow_removed(), so the budget still closes.
+  for (int remesh : {1, 2}) {
+    VpmOptions o;
+    o.remesh_interval = remesh;
+    o.outflow.enabled = true;
+    o.outflow.length = 1.0;
+    o.outflow.rate = 20.0;
+    const ColumnRun r = blow_column_out(o);
+    const double scale = r.a0.norm();
+    EXPECT_NEAR((r.budget - r.a0).norm(), 0.0, 1e-12 * scale) << "remesh every " << remesh;
+    EXPECT_GT(r.outflow[2], 0.5 * r.a0[2]) << "remesh every " << remesh;  // the zone acted
+    EXPECT_LT(r.lost[2], 0.5 * r.a0[2]) << "remesh every " << remesh;
+  }
 }
