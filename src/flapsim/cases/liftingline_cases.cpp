@@ -79,8 +79,16 @@ class Vpm final : public Wake {
  public:
   /// closed_interval > 0: every that many steps the wake is reprojected together with the
   /// bound vorticity that closes it (below); o.reproject must then be false.
-  Vpm(const vpm::VpmOptions& o, int closed_interval)
-      : s_(o), interp_(o.grid, {false, false, false}, o.kernel), every_(closed_interval) {}
+  /// shed_on_nodes: the shed particles are spread onto the nodes (M4' P2M) and enter the flow as
+  /// one particle per node. The solver gives every added particle the volume h^3, and its
+  /// stretching increment is V_p (omega_grid . grad) u: a sheet shed as several elements per
+  /// cell (the more, the more the points move) would be stretched several times over in its
+  /// first step. On the nodes each cell's vorticity is one particle of volume h^3.
+  Vpm(const vpm::VpmOptions& o, int closed_interval, bool shed_on_nodes)
+      : s_(o),
+        interp_(o.grid, {false, false, false}, o.kernel),
+        every_(closed_interval),
+        on_nodes_(shed_on_nodes) {}
   std::vector<Vec3> sample(const std::vector<Vec3>& x) override {
     std::vector<Vec3> u;
     s_.sample_velocity(x, u, vpm::Include::WakeOnly);
@@ -89,8 +97,18 @@ class Vpm final : public Wake {
   void add(const std::vector<ll::VortexParticle>& shed,
            const std::vector<ll::VortexParticle>& bound) override {
     std::vector<Vec3> x, a;
-    for (const auto& p : shed) x.push_back(p.x), a.push_back(p.alpha);
-    if (!x.empty()) s_.add_particles(x, a, 0.0);
+    if (on_nodes_) {  // see shed_on_nodes
+      vpm::Particles q;
+      const double h3 = std::pow(s_.grid().h, 3);
+      for (const auto& p : shed)
+        q.push({p.x[0], p.x[1], p.x[2]}, {p.alpha[0], p.alpha[1], p.alpha[2]}, h3);
+      vpm::VectorField w;
+      interp_.p2m(q, w);
+      if (!shed.empty()) s_.add_vorticity_field(w);
+    } else {
+      for (const auto& p : shed) x.push_back(p.x), a.push_back(p.alpha);
+      if (!x.empty()) s_.add_particles(x, a, 0.0);
+    }
     x.clear();
     a.clear();
     for (const auto& p : bound) x.push_back(p.x), a.push_back(p.alpha);
@@ -149,6 +167,7 @@ class Vpm final : public Wake {
   vpm::VpmSolver s_;
   vpm::Interpolator interp_;
   int every_ = 0;
+  bool on_nodes_ = false;
   long steps_ = 0;
   std::vector<Vec3> bound_x_, bound_a_;
 };
@@ -163,6 +182,8 @@ struct WingConfig {
   bool remap_wake_field = false;  // keep the final VPM vorticity field (ll-remap)
   double vpm_length = 3;          // wake length of the VPM domain, spans
   std::string vpm_reprojection = "closed";
+  int vpm_reproject_interval = 20;
+  std::string vpm_shed = "particles";
   std::string name;
 };
 
@@ -262,11 +283,13 @@ WingOutcome run_wing(const WingConfig& cfg, scenario::RunContext& ctx, bool writ
     // own, which projects the particle field although it is open (the trailing vortices end
     // where the bound line closes them); "off" lets div omega grow (then int omega drifts).
     o.reproject = cfg.vpm_reprojection == "particles";
+    o.reproject_interval = cfg.vpm_reproject_interval;
     // The closed projection uses the gradient method: the curl method's grid-scale filtering
     // (reproject.hpp) would smooth the sharp bound line, and subtracting the unsmoothed line
     // afterwards leaves a grid-scale defect at the line (C_L dips 2 % for a step at b/32).
     if (cfg.vpm_reprojection == "closed") o.reprojection = vpm::ReprojectionMethod::Gradient;
-    wake = std::make_unique<Vpm>(o, cfg.vpm_reprojection == "closed" ? o.reproject_interval : 0);
+    wake = std::make_unique<Vpm>(o, cfg.vpm_reprojection == "closed" ? o.reproject_interval : 0,
+                                 cfg.vpm_shed == "nodes");
   } else {
     wake = std::make_unique<Prescribed>(Vec3(-U, 0, 0), p.delta);
     p.convection = Vec3(-U, 0, 0);  // the prescribed wake moves with the free stream
@@ -389,8 +412,14 @@ void wing_keys(Schema& s, double ar, std::int64_t n, const std::string& wake = "
   s.real("wake.vpm_length", vpm_length, {0.5, 50}, "",
          "VPM domain length behind the wing, spans (the last 0.5 b is the outflow zone)");
   s.string("wake.vpm_reprojection", std::string("closed"), {"closed", "particles", "off"},
-           "VPM, every 20 steps: closed = project wake + bound line (gradient method), "
+           "VPM, every vpm_reproject_interval steps: closed = project wake + bound line (gradient "
+           "method), "
            "particles = the solver's own (of the open particle field), off = none");
+  s.integer("wake.vpm_reproject_interval", 20, {1, 1000},
+            "VPM: steps between reprojections (paper: 20)");
+  s.string("wake.vpm_shed", std::string("particles"), {"particles", "nodes"},
+           "VPM: shed particles enter as they are (each given volume h^3 by the solver) or as "
+           "nodal vorticity (one particle of volume h^3 per node)");
 }
 
 WingConfig wing_config(const Params& prm) {
@@ -407,6 +436,8 @@ WingConfig wing_config(const Params& prm) {
   c.wake = prm.string("wake.model");
   c.vpm_length = prm.real("wake.vpm_length");
   c.vpm_reprojection = prm.string("wake.vpm_reprojection");
+  c.vpm_reproject_interval = static_cast<int>(prm.integer("wake.vpm_reproject_interval"));
+  c.vpm_shed = prm.string("wake.vpm_shed");
   return c;
 }
 
@@ -508,7 +539,7 @@ FLAPSIM_REGISTER_KIND(elliptic_wing, [] {
   return k;
 }());
 
-// The same wings immersed in the VPM flow (h = b/48 and b/64, 3 spans; ~25 min on 2 cores).
+// The same wings immersed in the VPM flow (h = b/48 and b/64, 3 spans; 17 min on 2 busy cores).
 FLAPSIM_REGISTER_KIND(elliptic_wing_vpm, [] {
   scenario::Kind k;
   k.name = "elliptic-wing-vpm";
