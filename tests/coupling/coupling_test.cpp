@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "flapsim/core/error.hpp"
 #include "flapsim/coupling/step.hpp"
@@ -227,6 +228,46 @@ TEST(WingGeometry, RootRetriesConvergeMorePoses) {
   }
   EXPECT_GE(fail_without, fail_with + 10);  // measured 46 vs 32
   EXPECT_LE(fail_with, 32);
+}
+
+// The coupled loop's extraction chain over a period (warm start from the previous step, as
+// CoupledBird does, feathers as settled): lines of different tangent baselines differ by up to
+// ~7 mm, so every change of baseline shows in the finite-difference velocities. Starting with
+// the previous step's baseline (sticky) must change it only when that baseline fails (its two
+// attempts, warm and cold, used up), and so no more often than always starting with 1 chord.
+TEST(WingGeometry, StickyBaselineChangesOnlyWhenItMust) {
+  const fb::Bird b = fb::build_bird(fb::BirdSpec{});
+  const fb::Gait g(figure6(), {}, 0.25, -1.0);
+  const auto motion = fb::gait_motion(b, g, g);
+  multibody::State s(b.model);
+  VecX qdd = VecX::Zero(b.model.nq);
+  motion(0.0, s.q, s.qd, qdd);
+  fb::settle_feathers(b, s);
+  multibody::Data d(b.model);
+  auto switches = [&](bool sticky) {
+    geometry::LiftingLine prev;
+    double tb = 1.0;
+    int n = 0;
+    for (int i = -1; i < 75; ++i) {
+      motion(i * 0.25 / 75, s.q, s.qd, qdd);
+      multibody::forward_kinematics(b.model, s.q, d);
+      ExtractionStats st;
+      const auto L =
+          extract_wing_line(b, d, s.q, 0, 20, i < 0 ? nullptr : &prev, &st, sticky ? tb : 1.0);
+      if (i >= 0 && st.tangent_baseline != tb) {
+        ++n;
+        if (sticky) {
+          EXPECT_GT(st.attempts, 2) << "step " << i << ": switched although the baseline held";
+        }
+      }
+      if (st.tangent_baseline >= 0) tb = st.tangent_baseline;
+      prev = L;
+    }
+    return n;
+  };
+  const int plain = switches(false), sticky = switches(true);
+  std::printf("baseline switches over a period: %d (1 chord first), %d (sticky)\n", plain, sticky);
+  EXPECT_LE(sticky, plain);
 }
 
 }  // namespace

@@ -67,6 +67,9 @@ void keys(Schema& s) {
   s.real("resolution.h", 0.05, Schema::positive(), "m", "VPM grid spacing");
   s.real("resolution.cfl", 1.0, {0.1, 8}, "", "U0 dt / h (dt rounded to divide the period)");
   s.integer("resolution.line_points", 20, {5, 400}, "lifting-line points per wing");
+  s.boolean("extraction.sticky_baseline", true,
+            "start each step's line extraction with the previous step's tangent baseline "
+            "(false: always 1 chord first, as in session 1); docs/coupling.md");
   s.real("resolution.core_over_h", 2.0, {0.5, 8}, "", "line Biot-Savart core / h");
   s.real("resolution.mb_dt_max", 6.25e-4, Schema::positive(), "s",
          "largest multibody RK4 substep (ibis-gait uses T/400)");
@@ -107,6 +110,7 @@ cp::CouplingOptions options_from(const Params& p, double h) {
   o.dt = T / spp;
   o.mb_substeps = static_cast<int>(std::ceil(o.dt / p.real("resolution.mb_dt_max") - 1e-9));
   o.line_points = static_cast<int>(p.integer("resolution.line_points"));
+  o.sticky_baseline = p.boolean("extraction.sticky_baseline");
   o.drag = {p.real("body.cd"), p.real("body.frontal_area")};
   std::vector<std::string> files;
   for (const auto& f : split_commas(p.string("polar.files"))) files.push_back(data_path(f));
@@ -304,7 +308,7 @@ struct RunOutcome {
   cp::Status status = cp::Status::ok;
   std::string status_detail;
   int mb_substeps = 0;
-  long fallbacks = 0, attempts = 0;
+  long fallbacks = 0, attempts = 0, baseline_switches = 0;
   double total_mass = 0;  // kg
   double max_residual = 0;
   long unconverged = 0;
@@ -338,9 +342,10 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
     for (const char* sd : {"right", "left"})
       for (int j = 0; j < fb::kWingJoints; ++j)
         cols.push_back(std::string("tau_") + sd + "_" + fb::wing_joint_name(j) + "_Nm");
-    for (const char* n : {"P_right_W", "P_left_W", "P_W", "P_aero_W", "newton_iterations",
-                          "newton_residual", "converged", "extraction_iterations",
-                          "extraction_attempts", "extraction_fallbacks", "particles", "lcfl"})
+    for (const char* n :
+         {"P_right_W", "P_left_W", "P_W", "P_aero_W", "newton_iterations", "newton_residual",
+          "converged", "extraction_iterations", "extraction_attempts", "extraction_fallbacks",
+          "extraction_baseline_switches", "particles", "lcfl"})
       cols.push_back(n);
     csv = &ctx.out.timeseries(cols, write ? "timeseries" : "timeseries_refined");
   }
@@ -400,6 +405,7 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
     out.unconverged += r.converged ? 0 : 1;
     out.fallbacks += r.extraction_fallbacks;
     out.attempts += r.extraction_attempts;
+    out.baseline_switches += r.extraction_baseline_switches;
     out.polar_extended += r.polar_extended;
     for (const auto& Ln : bird.lines()) out.line_point_steps += long(Ln.geometry.size());
     acc.FX += r.force_line.x() / spp;
@@ -432,11 +438,11 @@ RunOutcome run_once(const Params& p, scenario::RunContext& ctx, double h, bool w
                               r.drag_body.norm()};
       for (int sd = 0; sd < 2; ++sd)
         for (int j = 0; j < fb::kWingJoints; ++j) row.push_back(r.tau[sd][j]);
-      row.insert(row.end(),
-                 {r.power_wing[0], r.power_wing[1], r.power, r.power_aero,
-                  double(r.newton_iterations), r.newton_residual, r.converged ? 1.0 : 0.0,
-                  double(r.extraction_iterations), double(r.extraction_attempts),
-                  double(r.extraction_fallbacks), double(r.particles), dg.lcfl});
+      row.insert(row.end(), {r.power_wing[0], r.power_wing[1], r.power, r.power_aero,
+                             double(r.newton_iterations), r.newton_residual,
+                             r.converged ? 1.0 : 0.0, double(r.extraction_iterations),
+                             double(r.extraction_attempts), double(r.extraction_fallbacks),
+                             double(r.extraction_baseline_switches), double(r.particles), dg.lcfl});
       csv->row(row);
       if (write && vtk_every > 0 && i % vtk_every == 0) {
         ctx.out.poly("lines", i, r.t, lines_poly(bird));
@@ -531,6 +537,7 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   M["mb_substeps"] = a.mb_substeps;
   H["extraction_fallback_wing_steps"] = a.fallbacks;
   M["extraction_attempts_per_wing_step"] = double(a.attempts) / std::max(1L, 2 * a.steps);
+  M["extraction_baseline_switches"] = a.baseline_switches;
   bool ok = a.status == cp::Status::ok && a.periods.size() >= 2;
   if (a.periods.empty()) {
     ctx.result.passed = false;

@@ -71,8 +71,11 @@ CoupledBird::CoupledBird(const CouplingOptions& o)
   motion_(-o_.dt, sp.q, sp.qd, qdd);
   sp.t = -o_.dt;
   mb::forward_kinematics(m, sp.q, sp.qd, d_);
-  for (int side = 0; side < 2; ++side)
-    prev_[side] = extract_wing_line(bird_, d_, sp.q, side, o_.line_points, nullptr);
+  for (int side = 0; side < 2; ++side) {
+    ExtractionStats es;
+    prev_[side] = extract_wing_line(bird_, d_, sp.q, side, o_.line_points, nullptr, &es);
+    if (es.tangent_baseline >= 0) baseline_[side] = es.tangent_baseline;
+  }
 }
 
 CoupledBird::~CoupledBird() = default;
@@ -126,7 +129,10 @@ const StepReport& CoupledBird::step() {
   double contour_s = 0;
   for (int side = 0; side < 2; ++side) {
     ExtractionStats es;
-    line_[side] = extract_wing_line(bird_, d_lines_, s_.q, side, o_.line_points, &prev_[side], &es);
+    line_[side] = extract_wing_line(bird_, d_lines_, s_.q, side, o_.line_points, &prev_[side], &es,
+                                    o_.sticky_baseline ? baseline_[side] : 1.0);
+    if (es.tangent_baseline != baseline_[side]) ++r_.extraction_baseline_switches;
+    if (es.tangent_baseline >= 0) baseline_[side] = es.tangent_baseline;
     contour_s += es.contour_s;
     r_.extraction_attempts += es.attempts;
     r_.extraction_fallbacks += es.fallback ? 1 : 0;

@@ -59,12 +59,15 @@ struct CouplingOptions {
   bird::BirdSpec bird;    ///< feathers must be on; body roles Locked by default
   bird::GaitParams gait;  ///< rad, Hz
   bird::GaitRelations relations;
-  double U0 = 15.0;              ///< m/s, flight speed (free stream (-U0, 0, 0) in D)
-  double rho = 1.225;            ///< kg/m^3
-  double nu = 1.48e-5;           ///< m^2/s
-  double dt = 0.0;               ///< s, flow step
-  int mb_substeps = 1;           ///< multibody RK4 steps per flow step
-  int line_points = 24;          ///< lifting-line points per wing (root and tip included)
+  double U0 = 15.0;      ///< m/s, flight speed (free stream (-U0, 0, 0) in D)
+  double rho = 1.225;    ///< kg/m^3
+  double nu = 1.48e-5;   ///< m^2/s
+  double dt = 0.0;       ///< s, flow step
+  int mb_substeps = 1;   ///< multibody RK4 steps per flow step
+  int line_points = 24;  ///< lifting-line points per wing (root and tip included)
+  /// Start each step's extraction with the previous step's tangent baseline (true) or always
+  /// with 1 chord (false, session-1 behaviour); see extract_wing_line.
+  bool sticky_baseline = true;
   vpm::VpmOptions vpm;           ///< grid, kernels, outflow; u_inf and nu are set from U0, nu
   liftingline::LineParams line;  ///< rho and nu are set from above
   geometry::BodyDragParams drag{0.291, 9.19e-3};
@@ -101,8 +104,9 @@ struct StepReport {
   double newton_residual = 0;  ///< final max|Gamma_KJ - Gamma| / max|Gamma_KJ|
   bool converged = true;
   int extraction_iterations = 0;
-  int extraction_attempts = 0;   ///< both wings (2 = both converged at the first try)
-  int extraction_fallbacks = 0;  ///< wings whose line is the re-projected first guess
+  int extraction_attempts = 0;           ///< both wings (2 = both converged at the first try)
+  int extraction_fallbacks = 0;          ///< wings whose line is the re-projected first guess
+  int extraction_baseline_switches = 0;  ///< wings whose line changed tangent baseline
   long polar_extended = 0;
   std::size_t particles = 0;
   Status status = Status::ok;
@@ -145,6 +149,7 @@ class CoupledBird {
   std::unique_ptr<vpm::VpmSolver> flow_;
   std::vector<liftingline::Line> lines_;
   std::array<geometry::LiftingLine, 2> line_, prev_;
+  std::array<double, 2> baseline_{1.0, 1.0};  ///< tangent baseline of the previous line
   bool have_prev_ = false;
   StageTimes times_;
   StepReport r_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include "flapsim/core/error.hpp"
 
@@ -66,13 +67,16 @@ geo::ExtractionOptions extraction_options(const fb::Bird& b, const multibody::Da
 
 geo::LiftingLine extract_wing_line(const fb::Bird& b, const multibody::Data& d, const VecX& q,
                                    int side, int n_points, const geo::LiftingLine* warm_start,
-                                   ExtractionStats* stats) {
+                                   ExtractionStats* stats, double first_baseline) {
   ExtractionStats st;
   const auto t0 = std::chrono::steady_clock::now();
   const geo::WingContour c = geo::build_wing_contour(wing_points(b, d, side));
   st.contour_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   geo::ExtractionOptions o = extraction_options(b, d, q, side, n_points, nullptr);
-  for (double tb : {1.0, 0.5, 0.25, 0.0, 2.0}) {
+  std::vector<double> baselines{first_baseline};
+  for (double tb : {1.0, 0.5, 0.25, 0.0, 2.0})
+    if (tb != first_baseline) baselines.push_back(tb);
+  for (double tb : baselines) {
     o.tangent_baseline = tb;
     for (const geo::LiftingLine* w : {warm_start, static_cast<const geo::LiftingLine*>(nullptr)}) {
       o.warm_start = w;
@@ -80,6 +84,7 @@ geo::LiftingLine extract_wing_line(const fb::Bird& b, const multibody::Data& d, 
       try {
         geo::LiftingLine L = geo::extract_lifting_line(c, o);
         if (runs_along(L)) {
+          st.tangent_baseline = tb;
           if (stats) *stats = st;
           return L;
         }

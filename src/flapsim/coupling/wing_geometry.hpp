@@ -47,14 +47,18 @@ geometry::ExtractionOptions extraction_options(const bird::Bird& b, const multib
                                                const geometry::LiftingLine* warm_start);
 /// How a line was obtained (robust_extraction).
 struct ExtractionStats {
-  int attempts = 0;       ///< extract_lifting_line calls (1 = the first succeeded)
-  bool fallback = false;  ///< none converged: re-projected first guess used (see below)
-  double contour_s = 0;   ///< wall time of the contour (geometry::build_wing_contour), s
+  int attempts = 0;              ///< extract_lifting_line calls (1 = the first succeeded)
+  bool fallback = false;         ///< none converged: re-projected first guess used (see below)
+  double contour_s = 0;          ///< wall time of the contour (geometry::build_wing_contour), s
+  double tangent_baseline = -1;  ///< baseline (chords) of the returned line; -1: the fallback
 };
 /// Contour + extraction of one wing at the state of d / q. geometry::extract_lifting_line does
 /// not converge on every pose of the real bird (tangent_baseline 1, cold start: fails on ~half
 /// of the upstroke poses at 20 points; docs/coupling.md), so this tries, in order: warm start
-/// and cold start with tangent_baseline 1, 0.5, 0.25, 0 and 2 chords. If none converges
+/// and cold start with tangent_baseline first_baseline, then the others of 1, 0.5, 0.25, 0 and
+/// 2 chords (the coupled loop passes the previous step's baseline, so that the line changes
+/// baseline only when it must: lines of different baselines differ by up to ~7 mm, which the
+/// finite-difference velocities would see). If none converges
 /// (2 of 168 poses over a period at 12-24 points), it takes the paper's first guess and
 /// re-projects each chord orthogonal to the line (appendix C's first correction, without the
 /// point moves): the line then stays at the first guess' quarter points, orthogonal, but not
@@ -62,7 +66,8 @@ struct ExtractionStats {
 geometry::LiftingLine extract_wing_line(const bird::Bird& b, const multibody::Data& d,
                                         const VecX& q, int side, int n_points,
                                         const geometry::LiftingLine* warm_start,
-                                        ExtractionStats* stats = nullptr);
+                                        ExtractionStats* stats = nullptr,
+                                        double first_baseline = 1.0);
 
 /// The solver's geometry of one wing's line; motion[k] is the velocity of line.points[k].
 liftingline::LineGeometry to_line_geometry(const geometry::LiftingLine& line,
