@@ -361,6 +361,8 @@ struct VpmSolver::Impl {
       on_nodes = false;  // the update below moves the particles
       const double A = kA[s], B = kB[s];
       const long long n = static_cast<long long>(np);
+      const bool first = s == 0;  // A = 0: q = dt f (the same values as 0 q + dt f with q = 0)
+#pragma omp parallel              // one parallel region (and barrier) for the three components
       for (int c = 0; c < 3; ++c) {
         const double uinf = opt.u_inf[c];
         double* x = p.x[c].data();
@@ -370,21 +372,11 @@ struct VpmSolver::Impl {
         const double* u = up[c].data();
         const double* r = rp[c].data();
         const double* v = p.vol.data();
-        if (s == 0) {  // A = 0: q = dt f (the same values as 0 q + dt f with q = 0)
-#pragma omp parallel for schedule(static)
-          for (long long q = 0; q < n; ++q) {
-            qxc[q] = dt * (u[q] + uinf);
-            x[q] += B * qxc[q];
-            qac[q] = dt * v[q] * r[q];
-            al[q] += B * qac[q];
-          }
-          continue;
-        }
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
         for (long long q = 0; q < n; ++q) {
-          qxc[q] = A * qxc[q] + dt * (u[q] + uinf);
+          qxc[q] = first ? dt * (u[q] + uinf) : A * qxc[q] + dt * (u[q] + uinf);
           x[q] += B * qxc[q];
-          qac[q] = A * qac[q] + dt * v[q] * r[q];
+          qac[q] = first ? dt * v[q] * r[q] : A * qac[q] + dt * v[q] * r[q];
           al[q] += B * qac[q];
         }
       }
