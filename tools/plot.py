@@ -6,7 +6,9 @@ Usage: /usr/bin/python3 tools/plot.py OUTDIR
 For every OUTDIR/*.csv (timeseries.csv first), the first column is the abscissa (normally t_s)
 and the other columns are grouped by their unit suffix (Fz_N and Fx_N share a figure, tau_*_Nm
 another, ...): one PNG per group in OUTDIR/plots/, named <csv>_<unit>.png. Column names follow
-flapsim's convention `<quantity>_<unit>`. Uses Debian's python3-matplotlib (Agg backend).
+flapsim's convention `<quantity>_<unit>`. A CSV whose first column does not increase strictly is
+a table (e.g. line_points.csv: several points per time), not a time series: it is skipped here
+and left to the kind's own plot scripts. Uses Debian's python3-matplotlib (Agg backend).
 """
 import csv
 import os
@@ -48,6 +50,10 @@ def plot_csv(path, plots_dir):
         return []
     stem = os.path.splitext(os.path.basename(path))[0]
     x_name, x = header[0], cols[0]
+    if any(not (b > a) for a, b in zip(x, x[1:])):
+        print(f"plot.py: {os.path.basename(path)}: first column not increasing (a table, not a "
+              "time series): not plotted here")
+        return []
     groups = {}
     for i, name in enumerate(header[1:], start=1):
         groups.setdefault(unit_of(name), []).append(i)
