@@ -12,6 +12,7 @@
 
 #include "flapsim/coupling/wing_geometry.hpp"
 #include "flapsim/multibody/kinematics.hpp"
+#include "settled_bird.hpp"
 
 namespace flapsim::coupling {
 namespace {
@@ -21,9 +22,7 @@ namespace fb = flapsim::bird;
 constexpr double kU0 = 15.0;  // m/s
 constexpr double kT = 0.25;   // s, f = 4 Hz
 
-fb::GaitParams figure6() {
-  return {5 * kDegToRad, 2 * kDegToRad, 60 * kDegToRad, 30 * kDegToRad, 4.0};
-}
+using test::figure6;
 
 double section_alpha(const liftingline::LinePoint& q, const Vec3& vrel) {
   const Vec3 vp = vrel - vrel.dot(q.e_line) * q.e_line;
@@ -41,19 +40,13 @@ struct Pose {
 
 Pose pose(const fb::GaitParams& p, const fb::GaitRelations& rel, double t, double dt, int side,
           int n = 20) {
-  const fb::Bird b = fb::build_bird(fb::BirdSpec{});
-  const fb::Gait gait(p, rel, 0.25, -1.0);  // valid from t = -1 s, as CoupledBird
-  const auto motion = fb::gait_motion(b, gait, gait);
-  multibody::State s(b.model);
-  VecX qdd = VecX::Zero(b.model.nq);
-  motion(0.0, s.q, s.qd, qdd);
-  fb::settle_feathers(b, s);
-  multibody::Data d(b.model);
-  motion(t - dt, s.q, s.qd, qdd);
-  multibody::forward_kinematics(b.model, s.q, d);
+  test::SettledBird sb(p, rel, -1.0);  // gait valid from t = -1 s, as CoupledBird
+  const fb::Bird& b = sb.b;
+  const multibody::State& s = sb.s;
+  const multibody::Data& d = sb.d;
+  sb.at(t - dt);
   const auto prev = extract_wing_line(b, d, s.q, side, n, nullptr);
-  motion(t, s.q, s.qd, qdd);
-  multibody::forward_kinematics(b.model, s.q, d);
+  sb.at(t);
   Pose r;
   r.line = extract_wing_line(b, d, s.q, side, n, &prev);
   r.g = to_line_geometry(r.line, geometry::finite_difference_motion(prev, r.line, dt), side);

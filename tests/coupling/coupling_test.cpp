@@ -10,15 +10,14 @@
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/polar/tabulated.hpp"
 #include "flapsim/vpm/solver.hpp"
+#include "settled_bird.hpp"
 
 namespace flapsim::coupling {
 namespace {
 
 namespace fb = flapsim::bird;
 
-fb::GaitParams figure6() {
-  return {5 * kDegToRad, 2 * kDegToRad, 60 * kDegToRad, 30 * kDegToRad, 4.0};
-}
+using test::figure6;
 
 CouplingOptions tiny_options() {
   CouplingOptions o;
@@ -111,19 +110,13 @@ TEST(CoupledStep, BirdOutsideTheGridIsReportedNotThrown) {
 // Real bird, many poses over a period (gait only, feathers settled at t = 0 and held): the
 // extracted line is orthogonal to the chord and at the quarter chord at every point.
 TEST(WingGeometry, ExtractionInvariantsOverAPeriodOfTheRealBird) {
-  fb::BirdSpec spec;
-  const fb::Bird b = fb::build_bird(spec);
-  const fb::Gait g(figure6());
-  const auto motion = fb::gait_motion(b, g, g);
-  multibody::State s(b.model);
-  VecX qdd = VecX::Zero(b.model.nq);
-  motion(0.0, s.q, s.qd, qdd);
-  fb::settle_feathers(b, s);
-  multibody::Data d(b.model);
+  test::SettledBird sb;
+  const fb::Bird& b = sb.b;
+  const multibody::State& s = sb.s;
+  const multibody::Data& d = sb.d;
   int fallbacks = 0;
   for (int k = 0; k < 16; ++k) {
-    motion(k * 0.25 / 16, s.q, s.qd, qdd);
-    multibody::forward_kinematics(b.model, s.q, d);
+    sb.at(k * 0.25 / 16);
     for (int side = 0; side < 2; ++side) {
       ExtractionStats st;
       const auto L = extract_wing_line(b, d, s.q, side, 24, nullptr, &st);
@@ -159,16 +152,11 @@ TEST(WingGeometry, ExtractionInvariantsOverAPeriodOfTheRealBird) {
 // The wing area does not depend on the number of line points beyond the discretisation of
 // the trapezoid rule (chord varies smoothly except at the wrist): 24 vs 48 points within 2 %.
 TEST(WingGeometry, AreaIndependentOfPointCount) {
-  fb::BirdSpec spec;
-  const fb::Bird b = fb::build_bird(spec);
-  const fb::Gait g(figure6());
-  const auto motion = fb::gait_motion(b, g, g);
-  multibody::State s(b.model);
-  VecX qdd = VecX::Zero(b.model.nq);
-  motion(0.0, s.q, s.qd, qdd);
-  fb::settle_feathers(b, s);
-  multibody::Data d(b.model);
-  multibody::forward_kinematics(b.model, s.q, d);
+  test::SettledBird sb;
+  const fb::Bird& b = sb.b;
+  const multibody::State& s = sb.s;
+  const multibody::Data& d = sb.d;
+  sb.at(0.0);
   auto area = [&](int n) {
     const auto L = extract_wing_line(b, d, s.q, 0, n, nullptr);
     std::vector<geometry::PointMotion> m(L.points.size(), {Vec3::Zero(), Vec3::Zero()});
@@ -192,18 +180,13 @@ TEST(WingGeometry, AreaIndependentOfPointCount) {
 // docs/coupling.md). The first-step pose must converge (its fallback line was ~1 cm off and gave
 // the first step ~3 m/s of spurious velocity), and retries must not make any pose worse.
 TEST(WingGeometry, RootRetriesConvergeMorePoses) {
-  const fb::Bird b = fb::build_bird(fb::BirdSpec{});
-  const fb::Gait g(figure6(), {}, 0.25, -1.0);
-  const auto motion = fb::gait_motion(b, g, g);
-  multibody::State s(b.model);
-  VecX qdd = VecX::Zero(b.model.nq);
-  motion(0.0, s.q, s.qd, qdd);
-  fb::settle_feathers(b, s);
-  multibody::Data d(b.model);
+  test::SettledBird sb(figure6(), {}, -1.0);
+  const fb::Bird& b = sb.b;
+  const multibody::State& s = sb.s;
+  const multibody::Data& d = sb.d;
   int fail_without = 0, fail_with = 0;
   for (int i = -1; i < 75; ++i) {
-    motion(i * 0.25 / 75, s.q, s.qd, qdd);
-    multibody::forward_kinematics(b.model, s.q, d);
+    sb.at(i * 0.25 / 75);
     const auto contour = geometry::build_wing_contour(wing_points(b, d, 0));
     auto o = extraction_options(b, d, s.q, 0, 20, nullptr);
     bool ok_with = true, ok_without = true;
@@ -236,21 +219,16 @@ TEST(WingGeometry, RootRetriesConvergeMorePoses) {
 // the previous step's baseline (sticky) must change it only when that baseline fails (its two
 // attempts, warm and cold, used up), and so no more often than always starting with 1 chord.
 TEST(WingGeometry, StickyBaselineChangesOnlyWhenItMust) {
-  const fb::Bird b = fb::build_bird(fb::BirdSpec{});
-  const fb::Gait g(figure6(), {}, 0.25, -1.0);
-  const auto motion = fb::gait_motion(b, g, g);
-  multibody::State s(b.model);
-  VecX qdd = VecX::Zero(b.model.nq);
-  motion(0.0, s.q, s.qd, qdd);
-  fb::settle_feathers(b, s);
-  multibody::Data d(b.model);
+  test::SettledBird sb(figure6(), {}, -1.0);
+  const fb::Bird& b = sb.b;
+  const multibody::State& s = sb.s;
+  const multibody::Data& d = sb.d;
   auto switches = [&](bool sticky) {
     geometry::LiftingLine prev;
     double tb = 1.0;
     int n = 0;
     for (int i = -1; i < 75; ++i) {
-      motion(i * 0.25 / 75, s.q, s.qd, qdd);
-      multibody::forward_kinematics(b.model, s.q, d);
+      sb.at(i * 0.25 / 75);
       ExtractionStats st;
       const auto L =
           extract_wing_line(b, d, s.q, 0, 20, i < 0 ? nullptr : &prev, &st, sticky ? tb : 1.0);
