@@ -135,6 +135,79 @@ TEST(SolveStep, PolarExtensionCountedOncePerPointAndStep) {
   EXPECT_EQ(pol->usage().alpha_above, 9);
 }
 
+std::shared_ptr<const polar::Polar> as6092() {
+  const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
+  return std::make_shared<polar::TabulatedPolar>(
+      polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",
+                                   d + "as6092_Re180k_N9.pol", d + "as6092_Re250k_N9.pol"}));
+}
+
+/// A 1 m wing of chord 0.2 m twisted linearly from `root` at y = 0 to `tip` at |y| = 0.5 m
+/// (incidence, rad): with root in the attached range and tip past stall there is a stall front
+/// on each half, as on the flapping ibis's wing in the downstroke.
+Line twisted_line(double root, double tip, int n, std::shared_ptr<const polar::Polar> pol) {
+  Line L = rect_line(0, n, std::move(pol));
+  for (auto& q : L.geometry) {
+    const double a = root + (tip - root) * std::abs(q.x.y()) / 0.5;
+    q.e_chord = Vec3(-std::cos(a), 0, std::sin(a));
+    q.e_up = q.e_chord.cross(Vec3::UnitY());
+  }
+  return L;
+}
+
+TEST(SolveStep, ConvergesAcrossAStallFront) {
+  // Past C_L,max the lift slope is negative (AS6092 at Re 1.4e5: 1.43 at 11 deg, 1.05 at
+  // 13 deg; the flat-plate blend above 16 deg): the self-induced downwash then feeds back
+  // positively and, where the stall front crosses a point, the root followed from the previous
+  // step ends in a fold. Newton alone stops there at a local minimum of |r| (the case that left
+  // a quarter of the fine ibis run's steps unconverged); with the per-point root restart every
+  // step converges to the tolerance, and the circulation it returns satisfies Kutta-Joukowski
+  // at every point (checked independently from the reported velocities and C_L).
+  const auto pol = as6092();
+  const int n = 24;
+  auto run = [&](int max_fallbacks, int& unconverged, int& fallbacks) {
+    std::vector<Line> lines{twisted_line(4 * kDegToRad, 10 * kDegToRad, n, pol)};
+    LineParams p;
+    p.delta = 0.04;
+    p.spacing = 0.02;
+    p.tolerance = 1e-10;
+    p.max_fallbacks = max_fallbacks;
+    const std::vector<std::vector<Vec3>> u{std::vector<Vec3>(n + 1, Vec3(-12, 0, 0))};
+    unconverged = fallbacks = 0;
+    // Sweep the tip incidence up through the stall range and back, one step each.
+    for (int s = 0; s < 40; ++s) {
+      const double tip = (10 + 30 * std::sin(kPi * s / 39.0)) * kDegToRad;
+      const Line fresh = twisted_line(4 * kDegToRad, tip, n, pol);
+      lines[0].geometry = fresh.geometry;
+      const StepReport r = solve_step(lines, u, p, 0.02 / 12);
+      unconverged += r.converged ? 0 : 1;
+      fallbacks += r.fallbacks;
+      if (max_fallbacks > 0) {
+        EXPECT_TRUE(r.converged) << "step " << s << " residual " << r.residual;
+        for (const PointResult& q : lines[0].result.points) {
+          // The returned Gamma is Gamma_KJ of the last iterate: its own residual is at most the
+          // Lipschitz constant of Gamma_KJ (|D A| ~ c / spacing x |dC_L/dalpha|, < 100 here)
+          // times the final residual (1e-10 x ~1.8 m^2/s): 1e-7 bounds it with margin.
+          const Vec3 vp = q.v_rel - q.v_rel.y() * Vec3::UnitY();  // normal to the line (Y)
+          EXPECT_NEAR(q.gamma, 0.5 * vp.norm() * 0.2 * q.cl, 1e-7) << "step " << s;
+        }
+        // The wing is symmetric about y = 0 and so must be the root the restarts pick (they
+        // move all unsatisfied points at once, Jacobi-like, not in index order).
+        const auto& P = lines[0].result.points;
+        for (int k = 0; k <= n; ++k)
+          EXPECT_NEAR(P[k].gamma, P[n - k].gamma, 1e-7) << "step " << s << " point " << k;
+      }
+      end_step(lines);
+    }
+  };
+  int unc = 0, fb = 0;
+  run(0, unc, fb);
+  EXPECT_GT(unc, 0) << "the sweep no longer reaches a fold: the test does not test the restart";
+  run(40, unc, fb);
+  EXPECT_EQ(unc, 0);
+  EXPECT_GT(fb, 0);
+}
+
 TEST(SolveStep, BadGeometryIsInputError) {
   std::vector<Line> lines{rect_line(0.1, 4, thin())};
   lines[0].geometry[2].e_up = -lines[0].geometry[2].e_up;

@@ -1,5 +1,6 @@
-// Tabulated AS6092 polar: exact at the nodes, linear and continuous between them, linear in
-// ln Re between tables, gaps interpolated across, and every use of the extension counted.
+// Tabulated AS6092 polar: exact at the nodes, monotone cubic (C1, no overshoot) between them,
+// linear in ln Re between tables, gaps interpolated across, and every use of the extension
+// counted.
 #include "flapsim/polar/tabulated.hpp"
 
 #include <cmath>
@@ -47,26 +48,70 @@ TEST(TabulatedPolar, ReturnsTabulatedValuesAtNodes) {
   EXPECT_EQ(p.usage().re_below + p.usage().re_above, 0);
 }
 
-TEST(TabulatedPolar, LinearBetweenAlphaNodes) {
+TEST(TabulatedPolar, MonotoneCubicBetweenAlphaNodes) {
   const TabulatedPolar p = as6092();
-  const XfoilPolar& t = p.tables()[2];  // 1.8e5
-  for (std::size_t i = 0; i + 1 < t.alpha.size(); ++i) {
-    const double a = 0.25 * t.alpha[i] + 0.75 * t.alpha[i + 1];
-    const Coefficients c = p.at(a, t.re);
-    EXPECT_NEAR(c.cl, 0.25 * t.cl[i] + 0.75 * t.cl[i + 1], 1e-13);
-    EXPECT_NEAR(c.cd, 0.25 * t.cd[i] + 0.75 * t.cd[i + 1], 1e-13);
-    EXPECT_NEAR(c.cm, 0.25 * t.cm[i] + 0.75 * t.cm[i + 1], 1e-13);
+  for (const XfoilPolar& t : p.tables())
+    for (std::size_t i = 0; i + 1 < t.alpha.size(); ++i)
+      for (double f : {0.1, 0.25, 0.5, 0.75, 0.9}) {
+        const double a = (1 - f) * t.alpha[i] + f * t.alpha[i + 1];
+        const Coefficients c = p.at(a, t.re);
+        // Shape preservation (Fritsch-Carlson): inside an interval the interpolant stays
+        // between its two node values (to round-off), so no new extremum appears: at the
+        // AS6092 jump near -3 deg a spline would overshoot, this does not.
+        const auto between = [&](double v, const std::vector<double>& y) {
+          return v >= std::min(y[i], y[i + 1]) - 1e-14 && v <= std::max(y[i], y[i + 1]) + 1e-14;
+        };
+        EXPECT_TRUE(between(c.cl, t.cl)) << t.file << " alpha " << a;
+        EXPECT_TRUE(between(c.cd, t.cd)) << t.file << " alpha " << a;
+        EXPECT_TRUE(between(c.cm, t.cm)) << t.file << " alpha " << a;
+      }
+  // A straight run of nodes is reproduced exactly: the harmonic-mean slope of two equal
+  // secants is that secant, and the cubic through it is the line. Check on a synthetic table.
+  XfoilPolar lin;
+  lin.re = 1e5;
+  for (int i = 0; i < 6; ++i) {
+    lin.alpha.push_back((i - 2) * kDegToRad);
+    lin.cl.push_back(0.1 + 0.11 * (i - 2));
+    lin.cd.push_back(0.01);
+    lin.cm.push_back(-0.05);
   }
+  const TabulatedPolar pl({lin});
+  const double a = 0.3 * kDegToRad;  // interval 2 of 5: interior slopes on both sides
+  EXPECT_NEAR(pl.at(a, 1e5).cl, 0.1 + 0.11 * 0.3, 1e-13);
+}
+
+TEST(TabulatedPolar, SlopeIsContinuousAtNodes) {
+  // C1: the one-sided slopes at every interior node agree (the Newton circulation solve of the
+  // lifting line needs a continuous dC_L/dalpha; the linear table had a jump at every node).
+  const TabulatedPolar p = as6092();
+  const XfoilPolar& t = p.tables()[1];  // 1.4e5
+  const double e = 1e-7;                // rad; one-sided differences, error O(e C'')
+  for (std::size_t i = 1; i + 1 < t.alpha.size(); ++i) {
+    const double a = t.alpha[i];
+    const double left = (p.at(a, t.re).cl - p.at(a - e, t.re).cl) / e;
+    const double right = (p.at(a + e, t.re).cl - p.at(a, t.re).cl) / e;
+    const double secant = std::abs(t.cl[i + 1] - t.cl[i - 1]) / (t.alpha[i + 1] - t.alpha[i - 1]);
+    // |C''| <= ~6 |secant| / h on these tables (h = 0.5 deg): difference error < 1e-3 x slope.
+    EXPECT_NEAR(left, right, 1e-3 * std::max(1.0, 10 * secant)) << "node " << a * kRadToDeg;
+  }
+  // Zero slope at the table ends, so that the extension's blend (which starts with zero
+  // slope) joins it C1 as well.
+  const double a1 = t.alpha.back();
+  EXPECT_NEAR((p.at(a1, t.re).cl - p.at(a1 - e, t.re).cl) / e, 0.0, 1e-3);
+  EXPECT_NEAR((p.at(a1 + e, t.re).cl - p.at(a1, t.re).cl) / e, 0.0, 1e-3);
 }
 
 TEST(TabulatedPolar, ContinuousInAlphaAndRe) {
   const TabulatedPolar p = as6092();
-  // Largest slope of any table, |dC/dalpha| per rad, bounds the change over a small step.
+  // Three times the largest secant slope of any table bounds |dC/dalpha| (per rad) of the
+  // monotone cubic (Fritsch-Carlson node slopes are at most 3 x the adjacent secants, and the
+  // Hermite cubic's slope inside an interval is bounded by its end slopes and 1.5 x the
+  // secant), so it bounds the change over a small step.
   double smax = 0;
   for (const XfoilPolar& t : p.tables())
     for (std::size_t i = 0; i + 1 < t.alpha.size(); ++i)
       for (const auto* v : {&t.cl, &t.cd, &t.cm})
-        smax = std::max(smax, std::abs((*v)[i + 1] - (*v)[i]) / (t.alpha[i + 1] - t.alpha[i]));
+        smax = std::max(smax, 3 * std::abs((*v)[i + 1] - (*v)[i]) / (t.alpha[i + 1] - t.alpha[i]));
   const double da = 1e-3 * kDegToRad;
   for (double re : {1e5, 1.2e5, 1.8e5, 2.2e5}) {
     Coefficients prev = p.at(-10 * kDegToRad, re);
@@ -101,19 +146,24 @@ TEST(TabulatedPolar, LinearInLogRe) {
 
 TEST(TabulatedPolar, GapIsInterpolatedAcross) {
   const TabulatedPolar p = as6092();
-  // Re 1e5, alpha = -7.0 did not converge; neighbours -7.5 (-0.3331) and -6.5 (-0.3133).
+  // Re 1e5, alpha = -7.0 did not converge; neighbours -7.5 (-0.3331) and -6.5 (-0.3133): one
+  // wider interval, whose interpolant stays between them.
   const Coefficients c = p.at(-7.0 * kDegToRad, 1e5);
-  EXPECT_NEAR(c.cl, 0.5 * (-0.3331 - 0.3133), 1e-12);
-  EXPECT_NEAR(c.cd, 0.5 * (0.10241 + 0.09105), 1e-12);
+  EXPECT_GE(c.cl, -0.3331);
+  EXPECT_LE(c.cl, -0.3133);
+  EXPECT_GE(c.cd, 0.09105);
+  EXPECT_LE(c.cd, 0.10241);
   EXPECT_FALSE(c.alpha_extended);
 }
 
 TEST(TabulatedPolar, UsesTableAcrossNegativeStall) {
   const TabulatedPolar p = as6092();
   // Between -2.5 deg (CL -0.0028) and -2.0 deg (0.2112) at Re 1e5: the jump of the lower-surface
-  // separation. A fitted slope (5.15/rad about alpha_L0 = -7.04 deg) would give 0.43 here.
+  // separation. A fitted slope (5.15/rad about alpha_L0 = -7.04 deg) would give 0.43 here; the
+  // table's interpolant stays inside the jump.
   const Coefficients c = p.at(-2.25 * kDegToRad, 1e5);
-  EXPECT_NEAR(c.cl, 0.5 * (-0.0028 + 0.2112), 1e-12);
+  EXPECT_GT(c.cl, -0.0028);
+  EXPECT_LT(c.cl, 0.2112);
 }
 
 TEST(TabulatedPolar, ExtensionIsCountedAndContinuous) {

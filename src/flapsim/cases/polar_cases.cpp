@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "flapsim/cases/common.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/types.hpp"
 #include "flapsim/io/output.hpp"
 #include "flapsim/polar/tabulated.hpp"
 #include "flapsim/polar/thin_airfoil.hpp"
-#include "flapsim/cases/common.hpp"
 #include "flapsim/scenario/kind.hpp"
 
 namespace flapsim::cases {
@@ -85,6 +85,8 @@ void run_polar(const Params& prm, scenario::RunContext& ctx) {
     for (std::size_t i = 0; i + 1 < t.alpha.size(); ++i)
       for (const auto* v : {&t.cl, &t.cd, &t.cm})
         smax = std::max(smax, std::abs((*v)[i + 1] - (*v)[i]) / (t.alpha[i + 1] - t.alpha[i]));
+  // The monotone cubic's slope is at most 3 x the largest adjacent secant (Fritsch-Carlson).
+  smax *= 3;
   const double da = 1e-3 * kDegToRad;
   const double a0 = P.tables().front().alpha.front(), a1 = P.tables().front().alpha.back();
   double worst = 0;
@@ -103,7 +105,7 @@ void run_polar(const Params& prm, scenario::RunContext& ctx) {
   }
   M["continuity_ratio"] = worst / (smax * da);
   R["continuity_ratio"] =
-      "<= 1.01 (largest change per 1e-3 deg / (largest tabulated slope * step))";
+      "<= 1.01 (largest change per 1e-3 deg / (3 x largest tabulated secant slope * step))";
   ok = ok && worst <= 1.01 * smax * da;
 
   // 3. ln Re interpolation halfway between consecutive tables, at the first table's nodes
@@ -123,17 +125,20 @@ void run_polar(const Params& prm, scenario::RunContext& ctx) {
   R["ln_re_midpoint_max_error"] = "<= 1e-12 (linear in ln Re: the mean of the two tables)";
   ok = ok && lnre_err <= 1e-12;
 
-  // 4. The gap of the AS6092 Re 1e5 table (alpha -7.0 deg missing), if that table is used.
+  // 4. The gap of the AS6092 Re 1e5 table (alpha -7.0 deg missing), if that table is used: one
+  //    wider interval, the interpolant between its two rows (shape preserving).
   const auto& t0 = P.tables().front();
   if (t0.re == 1e5) {
     const auto it = std::lower_bound(t0.alpha.begin(), t0.alpha.end(), -7.0 * kDegToRad);
     const std::size_t i = static_cast<std::size_t>(it - t0.alpha.begin());
     if (i > 0 && i < t0.alpha.size() && std::abs(t0.alpha[i] - (-6.5 * kDegToRad)) < 1e-12) {
-      const double ref = 0.5 * (t0.cl[i - 1] + t0.cl[i]);
-      const double g = std::abs(P.at(-7.0 * kDegToRad, 1e5).cl - ref);
-      M["gap_alpha_m7_error"] = g;
-      R["gap_alpha_m7_error"] = "<= 1e-12 (mean of the -7.5 and -6.5 deg rows)";
-      ok = ok && g <= 1e-12;
+      const double lo = std::min(t0.cl[i - 1], t0.cl[i]), hi = std::max(t0.cl[i - 1], t0.cl[i]);
+      const double c = P.at(-7.0 * kDegToRad, 1e5).cl;
+      const double g = std::max({0.0, lo - c, c - hi});
+      M["gap_alpha_m7_cl"] = c;
+      M["gap_alpha_m7_outside"] = g;
+      R["gap_alpha_m7_outside"] = "0 (C_L between the -7.5 and -6.5 deg rows)";
+      ok = ok && g == 0;
     }
   }
 

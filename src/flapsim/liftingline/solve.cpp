@@ -127,6 +127,43 @@ StepReport solve_step(std::vector<Line>& lines, const std::vector<std::vector<Ve
     if (!std::isfinite(res))
       throw RunError(-1, "lifting-line circulation", "non-finite circulation");
   };
+  // Residual of point q's own equation with its circulation set to gq, the others held.
+  auto point_residual = [&](const VecX& gam, std::size_t q, double gq) {
+    std::size_t l = 0;
+    while (off[l + 1] <= q) ++l;
+    const std::size_t k = q - off[l];
+    const LinePoint& pt = lines[l].geometry[k];
+    const Vec3 u = velocity(gam, l, k) + A.block<3, 1>(3 * q, q) * (gq - gam[q]);
+    return section(pt, u - pt.v, *lines[l].polar, p.nu, false).gamma_kj - gq;
+  };
+  // Sets gam[q] to the root of point_residual nearest to gam[q] (a sign change on a scan of
+  // [-2 G, 2 G], G = the largest circulation, then bisection). False if there is none.
+  auto point_root = [&](VecX& gam, std::size_t q, double gscale) {
+    const double G = 2 * std::max({gscale, std::abs(gam[q]), 1e-12});
+    constexpr int kScan = 256;
+    double best_lo = 0, best_hi = 0, best_dist = 1e300;
+    double x0 = -G, f0 = point_residual(gam, q, x0);
+    for (int i = 1; i <= kScan; ++i) {
+      const double x1 = -G + 2 * G * i / kScan, f1 = point_residual(gam, q, x1);
+      if ((f0 <= 0) != (f1 <= 0)) {
+        const double dist = std::max(0.0, std::max(x0 - gam[q], gam[q] - x1));
+        if (dist < best_dist) best_dist = dist, best_lo = x0, best_hi = x1;
+      }
+      x0 = x1;
+      f0 = f1;
+    }
+    if (best_dist == 1e300) return false;
+    double flo = point_residual(gam, q, best_lo);
+    for (int i = 0; i < 60 && best_hi - best_lo > 1e-14 * G; ++i) {
+      const double xm = 0.5 * (best_lo + best_hi), fm = point_residual(gam, q, xm);
+      if ((fm <= 0) == (flo <= 0))
+        best_lo = xm, flo = fm;
+      else
+        best_hi = xm;
+    }
+    gam[q] = 0.5 * (best_lo + best_hi);
+    return true;
+  };
   StepReport rep;
   double res = 0, scale = 0;
   evaluate(g, gkj, res, scale);
@@ -156,14 +193,46 @@ StepReport solve_step(std::vector<Line>& lines, const std::vector<std::vector<Ve
         J.row(q) = -D * A.middleRows<3>(3 * q);
         J(q, q) += 1.0;
       }
-    const VecX dg = J.partialPivLu().solve(gkj - g);
+    const VecX r = gkj - g;
+    const VecX dg = J.partialPivLu().solve(r);
+    // Line search on the merit phi = |r|_2^2 (Armijo: the Newton direction decreases phi at the
+    // rate -2 phi, accept a step t with phi(t) <= (1 - 1e-4 t) phi). The max-norm is not a merit
+    // function: a step may lower it and raise the residual elsewhere, and Newton then cycles.
+    const double phi = r.squaredNorm();
     double step = p.relaxation;
     VecX gn(N), fn(N);
     double rn = 0, sn = 0;
-    for (int bt = 0; bt < 20; ++bt, step *= 0.5) {
+    bool accepted = false;
+    for (int bt = 0; bt < 30; ++bt, step *= 0.5) {
       gn = g + step * dg;
       evaluate(gn, fn, rn, sn);
-      if (rn < res) break;
+      if ((fn - gn).squaredNorm() <= (1 - 1e-4 * step) * phi) {
+        accepted = true;
+        break;
+      }
+    }
+    // Stuck: no descent at all, or only by tiny steps (a local minimum of phi, at a fold of the
+    // solution branch: at the stall front dC_L/dalpha < 0 turns the self-induced downwash into
+    // a positive feedback, and the root followed from the previous step may disappear).
+    // Then one nonlinear Jacobi sweep: every point whose equation is not satisfied moves to the
+    // nearest root of its own equation with the others held at their current values (all at
+    // once, so that mirror-symmetric wings stay symmetric); Newton goes on from there.
+    if (!accepted || step < 1.0 / 64) {
+      if (rep.fallbacks >= p.max_fallbacks) {
+        if (!accepted) break;
+      } else {
+        if (accepted) g = gn;
+        ++rep.fallbacks;
+        VecX gj = g;
+        for (std::size_t q = 0; q < N; ++q)
+          if (std::abs(point_residual(g, q, g[q])) > p.tolerance * scale) {
+            VecX t = g;
+            if (point_root(t, q, scale)) gj[q] = t[q];
+          }
+        g = gj;
+        evaluate(g, gkj, res, scale);
+        continue;
+      }
     }
     g = gn;
     gkj = fn;

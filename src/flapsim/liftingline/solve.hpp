@@ -13,10 +13,15 @@
 //        alpha_k = atan2(V_perp.e_up, V_perp.e_chord),  Re_k = |V_perp| c_k / nu,
 //        Gamma_KJ = 1/2 |V_perp| c C_L(alpha, Re),
 //      solved for Gamma = Gamma_KJ(Gamma) by Newton's method (the section slope dGamma_KJ/du by
-//      central differences; steps of `relaxation` times the Newton step, halved while the
-//      residual grows) until max|Gamma_KJ - Gamma| <= tolerance * max|Gamma_KJ|; plain
-//      under-relaxed fixed-point iteration diverges at fine point spacing (the saw-tooth mode of
-//      the trailing vortices has a gain ~ c / spacing). Then the forces per unit
+//      central differences of the C1 polar; steps of `relaxation` times the Newton step, halved
+//      until the 2-norm of the residual falls, Armijo) until
+//      max|Gamma_KJ - Gamma| <= tolerance * max|Gamma_KJ|; plain under-relaxed fixed-point
+//      iteration diverges at fine point spacing (the saw-tooth mode of the trailing vortices has
+//      a gain ~ c / spacing). Past stall (dC_L/dalpha < 0) the root followed from the previous
+//      step can end in a fold, where Newton stalls at a local minimum of the residual; then a
+//      nonlinear Jacobi sweep moves every unsatisfied point to the nearest root of its own
+//      equation (bracketed scan + bisection, the other points held) and Newton restarts from
+//      there (at most `max_fallbacks` times per step). Then the forces per unit
 //      span  f = rho V x (Gamma e_line) + 1/2 rho |V_perp|^2 c C_D V_perp/|V_perp|  and moment
 //      m = 1/2 rho |V_perp|^2 c^2 C_M e_line, times the trapezoid weight of the point;
 //   4. shed_particles() (add them to the flow) and bound_particles() (the flow's bound
@@ -46,6 +51,8 @@ struct LineParams {
   double relaxation = 1.0;             ///< fraction of the Newton step taken, (0, 1]
   double tolerance = 1e-8;  ///< relative: max|Gamma_KJ - Gamma| <= tolerance max|Gamma_KJ|
   int max_iterations = 500;
+  /// Newton restarts from a per-point root when the line search finds no descent (solve.cpp).
+  int max_fallbacks = 40;
   bool self_induction = true;  ///< include bound lines + this step's sheets in u_k
   /// Velocity that carries the sheet's back edge (m/s). Empty: the fluid velocity at each
   /// point (the flow solver's case). A prescribed wake that moves with a uniform stream sets it
@@ -99,6 +106,7 @@ struct Line {
 struct StepReport {
   int iterations = 0;
   double residual = 0;  ///< final max|Gamma_KJ - Gamma| / max|Gamma_KJ|
+  int fallbacks = 0;    ///< per-point root restarts (a fold of the branch; solve.cpp)
   bool converged = false;
 };
 

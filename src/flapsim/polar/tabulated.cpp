@@ -8,6 +8,31 @@
 #include "flapsim/core/types.hpp"
 
 namespace flapsim::polar {
+namespace {
+
+/// Node slopes of the monotone cubic Hermite interpolant of y(x) (Fritsch-Carlson with the
+/// Fritsch-Butland weighted harmonic mean; zero at the ends and at local extrema of the data).
+std::vector<double> monotone_slopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  std::vector<double> d(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
+    const double s0 = (y[i] - y[i - 1]) / h0, s1 = (y[i + 1] - y[i]) / h1;
+    if (s0 * s1 <= 0) continue;  // local extremum (or flat): zero slope keeps it monotone
+    const double w0 = 2 * h1 + h0, w1 = h1 + 2 * h0;
+    d[i] = (w0 + w1) / (w0 / s0 + w1 / s1);  // lies between s0 and s1, below 3 min(s0, s1)
+  }
+  return d;
+}
+
+/// Cubic Hermite on [x0, x0 + h] with values y0, y1 and slopes d0, d1, at fraction t.
+double hermite(double t, double h, double y0, double y1, double d0, double d1) {
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * h * d0 + (-2 * t3 + 3 * t2) * y1 +
+         (t3 - t2) * h * d1;
+}
+
+}  // namespace
 
 TabulatedPolar::TabulatedPolar(std::vector<XfoilPolar> tables, FlatPlateExtension ext)
     : tables_(std::move(tables)), ext_(ext) {
@@ -35,6 +60,8 @@ TabulatedPolar::TabulatedPolar(std::vector<XfoilPolar> tables, FlatPlateExtensio
                                      tables_[0].file + " (mixed set)");
     }
     cd0_.push_back(*std::min_element(t.cd.begin(), t.cd.end()));
+    slopes_.push_back({monotone_slopes(t.alpha, t.cl), monotone_slopes(t.alpha, t.cd),
+                       monotone_slopes(t.alpha, t.cm)});
   }
 }
 
@@ -51,15 +78,17 @@ Coefficients TabulatedPolar::table_at(std::size_t k, double alpha, int& side) co
     return extend(ext_, alpha, t.alpha[e], edge, cd0_[k]);
   }
   side = 0;
-  // i: last node with alpha_i <= alpha (i <= n-2), linear on [alpha_i, alpha_i+1].
+  // i: last node with alpha_i <= alpha (i <= n-2), cubic Hermite on [alpha_i, alpha_i+1].
   auto it = std::upper_bound(t.alpha.begin(), t.alpha.end(), alpha);
   std::size_t i = static_cast<std::size_t>(it - t.alpha.begin());
   i = std::min(std::max<std::size_t>(i, 1), n - 1) - 1;
-  const double s = (alpha - t.alpha[i]) / (t.alpha[i + 1] - t.alpha[i]);
+  const double h = t.alpha[i + 1] - t.alpha[i];
+  const double s = (alpha - t.alpha[i]) / h;
+  const Slopes& d = slopes_[k];
   Coefficients c;
-  c.cl = t.cl[i] + s * (t.cl[i + 1] - t.cl[i]);
-  c.cd = t.cd[i] + s * (t.cd[i + 1] - t.cd[i]);
-  c.cm = t.cm[i] + s * (t.cm[i + 1] - t.cm[i]);
+  c.cl = hermite(s, h, t.cl[i], t.cl[i + 1], d.cl[i], d.cl[i + 1]);
+  c.cd = hermite(s, h, t.cd[i], t.cd[i + 1], d.cd[i], d.cd[i + 1]);
+  c.cm = hermite(s, h, t.cm[i], t.cm[i + 1], d.cm[i], d.cm[i + 1]);
   return c;
 }
 
@@ -100,7 +129,7 @@ std::string TabulatedPolar::describe() const {
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "XFOIL tables '%s': %zu files, Re %.3g..%.3g (linear in ln Re), alpha %.1f..%.1f "
-                "deg (linear), %s",
+                "deg (monotone cubic), %s",
                 tables_.front().airfoil.c_str(), tables_.size(), re_min(), re_max(),
                 tables_.front().alpha.front() * kRadToDeg, tables_.front().alpha.back() * kRadToDeg,
                 ext);

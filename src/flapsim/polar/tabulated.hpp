@@ -1,9 +1,16 @@
 // A polar from XFOIL tables at several Reynolds numbers (paper section 2.2; AS6092 in
 // data/airfoils/).
 //
-// Interpolation: in each table, linear in alpha between its own nodes (a missing alpha is just
-// a wider interval; the table is used as is, never replaced by a fitted slope: the AS6092 polar
-// jumps near -3 deg). Between the two tables that bracket Re, linear in ln(Re) (section
+// Interpolation: in each table, a monotone piecewise-cubic Hermite interpolant in alpha through
+// its own nodes (Fritsch & Carlson 1980, SIAM J. Numer. Anal. 17: node slopes by the weighted
+// harmonic mean of the neighbouring secants, zero where the secants change sign, zero at the two
+// table ends). It returns every tabulated value, never leaves the range of the two node values
+// of an interval (no overshoot at the AS6092 jump near -3 deg), and is C1: the lifting line's
+// Newton solve needs a continuous dC_L/dalpha (a piecewise-linear table has a jump of the slope
+// at every node, where Newton cycles between pieces; docs/coupling.md). A missing alpha is just
+// a wider interval; the table is used as is, never replaced by a fitted slope. The zero end
+// slopes make the join to the extension C1 too (its blend starts with zero slope).
+// Between the two tables that bracket Re, linear in ln(Re) (section
 // properties vary roughly with powers of Re, so ln Re is the natural variable). At a tabulated
 // Re the table is returned exactly.
 // Beyond a table's alpha range: the extension of extension.hpp (flat-plate blend by default,
@@ -39,7 +46,13 @@ class TabulatedPolar final : public Polar {
   /// One table at alpha (rad); side = -1/0/+1 for below/inside/above its alpha range.
   Coefficients table_at(std::size_t k, double alpha, int& side) const;
 
+  /// Node slopes dC/dalpha (per rad) of one table's interpolant.
+  struct Slopes {
+    std::vector<double> cl, cd, cm;
+  };
+
   std::vector<XfoilPolar> tables_;
+  std::vector<Slopes> slopes_;
   std::vector<double> cd0_;  ///< smallest C_D of each table (for the extension)
   FlatPlateExtension ext_;
 };
