@@ -13,9 +13,8 @@ void Affine::add(int idx, double weight) {
       w[i] += weight;
       return;
     }
-  FLAPSIM_CHECK(n < 4, "Affine: more than 4 point dependencies");
-  j[n] = idx;
-  w[n] = weight;
+  j.push_back(idx);
+  w.push_back(weight);
   ++n;
 }
 
@@ -41,16 +40,89 @@ std::size_t interval(const std::vector<double>& eta, double e, double& t) {
 
 std::vector<double> front_nodes(const LineGeometry& now, double spacing) {
   FLAPSIM_CHECK(spacing > 0, "sheet spacing must be > 0");
-  const std::vector<double> eta = arc_fraction(now);
-  std::vector<double> nodes{0.0};
-  for (std::size_t k = 0; k + 1 < now.size(); ++k) {
-    const double len = (now[k + 1].x - now[k].x).norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(len / spacing - 1e-9)));
-    for (int q = 1; q <= n; ++q) nodes.push_back(eta[k] + (eta[k + 1] - eta[k]) * q / n);
-  }
-  nodes.back() = 1.0;
+  double len = 0;
+  for (std::size_t k = 0; k + 1 < now.size(); ++k) len += (now[k + 1].x - now[k].x).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / spacing - 1e-9)));
+  std::vector<double> nodes(n + 1);
+  for (int q = 0; q <= n; ++q) nodes[q] = double(q) / n;
   return nodes;
 }
+
+namespace {
+
+/// Reconstruction variable of the arc fraction, theta = acos(1 - 2 eta) in [0, pi] (Glauert's
+/// angle: eta = (1 - cos theta)/2).
+double theta_of(double eta) { return std::acos(std::clamp(1 - 2 * eta, -1.0, 1.0)); }
+
+/// Slope dGamma/dtheta at every point, affine in the point circulations: at an interior point
+/// the derivative of the parabola through it and its two neighbours, at an end point that of
+/// the parabola through the first (last) three points; with coincident neighbours or only two
+/// points, the chord slope.
+std::vector<Affine> point_slopes(const std::vector<double>& th) {
+  const std::size_t n = th.size();
+  std::vector<Affine> d(n);
+  auto chord = [&](Affine& a, std::size_t k, double w) {  // a += w (G_k+1 - G_k) / h_k
+    const double hk = th[k + 1] - th[k];
+    if (!(hk > 0)) return;
+    a.add(static_cast<int>(k + 1), w / hk);
+    a.add(static_cast<int>(k), -w / hk);
+  };
+  auto h = [&](std::size_t k) { return th[k + 1] - th[k]; };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (n == 2) {
+      chord(d[k], 0, 1.0);
+    } else if (k == 0 || k + 1 == n) {  // one-sided: near interval a, next one b
+      const std::size_t ia = k == 0 ? 0 : n - 2, ib = k == 0 ? 1 : n - 3;
+      const double ha = h(ia), hb = h(ib);
+      if (hb > 0 && ha > 0) {
+        chord(d[k], ia, (2 * ha + hb) / (ha + hb));
+        chord(d[k], ib, -ha / (ha + hb));
+      } else {
+        chord(d[k], ha > 0 ? ia : ib, 1.0);
+      }
+    } else {
+      const double hl = h(k - 1), hr = h(k);
+      if (hl > 0 && hr > 0) {
+        chord(d[k], k - 1, hr / (hl + hr));
+        chord(d[k], k, hl / (hl + hr));
+      } else {
+        chord(d[k], hl > 0 ? k - 1 : k, 1.0);
+      }
+    }
+  }
+  return d;
+}
+
+/// a += weight * integral over [e0, e1] (a part of interval k) of Gamma d eta, Gamma the cubic
+/// Hermite interpolant in theta (th: the points' theta, slope: dGamma/dtheta there); 5-point
+/// Gauss-Legendre in theta with d eta = sin(theta)/2 d theta (the integrand, a cubic times a
+/// sine over at most one point interval, is integrated to ~1e-10 relative).
+void add_integral(Affine& a, const std::vector<double>& th, const std::vector<Affine>& slope,
+                  std::size_t k, double e0, double e1, double weight) {
+  const double S = th[k + 1] - th[k];
+  if (!(S > 0) || !(e1 > e0)) return;
+  const double s0 = theta_of(e0), s1 = theta_of(e1);
+  static constexpr double gx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                   0.5384693101056831, 0.9061798459386640};
+  static constexpr double gw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                   0.4786286704993665, 0.2369268850561891};
+  double w00 = 0, w01 = 0, w10 = 0, w11 = 0;  // weights of G_k, G_k+1, S G'_k, S G'_k+1
+  for (int q = 0; q < 5; ++q) {
+    const double sg = 0.5 * (s0 + s1) + 0.5 * (s1 - s0) * gx[q];
+    const double J = weight * 0.25 * (s1 - s0) * gw[q] * std::sin(sg);
+    const double t = std::clamp((sg - th[k]) / S, 0.0, 1.0);
+    w00 += J * (2 * t * t * t - 3 * t * t + 1);
+    w10 += J * (t * t * t - 2 * t * t + t);
+    w01 += J * (-2 * t * t * t + 3 * t * t);
+    w11 += J * (t * t * t - t * t);
+  }
+  a.add(static_cast<int>(k), w00);
+  a.add(static_cast<int>(k + 1), w01);
+  for (int q = 0; q < slope[k].n; ++q) a.add(slope[k].j[q], S * w10 * slope[k].w[q]);
+  for (int q = 0; q < slope[k + 1].n; ++q) a.add(slope[k + 1].j[q], S * w11 * slope[k + 1].w[q]);
+}
+
+}  // namespace
 
 Sheet build_sheet(const LineGeometry& now, const BackEdge& back, double spacing) {
   FLAPSIM_CHECK(back.x.size() >= 2 && back.x.size() == back.eta.size(),
@@ -61,17 +133,19 @@ Sheet build_sheet(const LineGeometry& now, const BackEdge& back, double spacing)
   Sheet sh;
   sh.front_eta = front_nodes(now, spacing);
   const std::size_t NF = sh.front_eta.size() - 1;
-  // Front panel circulation: mean of the piecewise-linear point circulation over the panel
-  // (each front panel lies inside one point interval k).
+  // Front panel circulation: mean over the panel of the reconstructed point circulation (a
+  // panel may span several points).
+  std::vector<double> th(eta_now.size());
+  for (std::size_t k = 0; k < eta_now.size(); ++k) th[k] = theta_of(eta_now[k]);
+  const std::vector<Affine> slope = point_slopes(th);
   sh.front_gamma.resize(NF);
   for (std::size_t f = 0; f < NF; ++f) {
-    double tm;
-    const std::size_t k = interval(eta_now, 0.5 * (sh.front_eta[f] + sh.front_eta[f + 1]), tm);
-    const double d = eta_now[k + 1] - eta_now[k];
-    const double t0 = std::clamp((sh.front_eta[f] - eta_now[k]) / d, 0.0, 1.0);
-    const double t1 = std::clamp((sh.front_eta[f + 1] - eta_now[k]) / d, 0.0, 1.0);
-    sh.front_gamma[f].add(static_cast<int>(k), 0.5 * (2 - t0 - t1));
-    sh.front_gamma[f].add(static_cast<int>(k + 1), 0.5 * (t0 + t1));
+    const double e0 = sh.front_eta[f], e1 = sh.front_eta[f + 1];
+    double t;
+    const std::size_t k0 = interval(eta_now, e0, t), k1 = interval(eta_now, e1, t);
+    for (std::size_t k = k0; k <= k1; ++k)
+      add_integral(sh.front_gamma[f], th, slope, k, std::max(e0, eta_now[k]),
+                   std::min(e1, eta_now[k + 1]), 1.0 / (e1 - e0));
   }
 
   // Lattice nodes: union of front and back panel nodes.
