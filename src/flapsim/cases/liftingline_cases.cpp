@@ -618,7 +618,7 @@ FLAPSIM_REGISTER_KIND(ll_remap, [] {
   return k;
 }());
 
-// In the VPM flow at h = b/64 (2 spans in a 2.5-span domain; ~10 min on 2 cores).
+// In the VPM flow at h = b/64 (2 spans in a 2.5-span domain; ~6 min on 2 cores).
 FLAPSIM_REGISTER_KIND(ll_remap_vpm, [] {
   scenario::Kind k;
   k.name = "ll-remap-vpm";
