@@ -192,7 +192,10 @@ TEST(SolveStep, ConvergesAcrossAStallFront) {
           EXPECT_NEAR(q.gamma, 0.5 * vp.norm() * 0.2 * q.cl, 1e-7) << "step " << s;
         }
         // The wing is symmetric about y = 0 and so must be the root the restarts pick (they
-        // move all unsatisfied points at once, Jacobi-like, not in index order).
+        // move all unsatisfied points at once, Jacobi-like, not in index order). Tolerance:
+        // the same bound as the Kutta-Joukowski check above (each side is a solution to the
+        // residual 1e-10 x ~1.8 m^2/s, amplified by at most ~100); a restart that broke the
+        // symmetry would put the two sides on different roots, 0.1-0.5 m^2/s apart.
         const auto& P = lines[0].result.points;
         for (int k = 0; k <= n; ++k)
           EXPECT_NEAR(P[k].gamma, P[n - k].gamma, 1e-7) << "step " << s << " point " << k;
