@@ -53,7 +53,7 @@ enable_testing()
 include(GoogleTest)
 
 # Modules in dependency order; a module is built when its folder has a CMakeLists.txt.
-set(FLAPSIM_MODULES core io scenario multibody vpm polar geometry liftingline bird control wake coupling cases app)
+set(FLAPSIM_MODULES core io scenario multibody vpm polar geometry liftingline bird control wake coupling validation cases app)
 # While several modules are being written at once, a developer can configure only some of them:
 #   cmake -B build/x -DFLAPSIM_ONLY="core;io;scenario;vpm"   (tests and benches follow)
 set(FLAPSIM_ONLY "" CACHE STRING "if not empty: build only these modules (semicolon list)")
@@ -73,7 +73,10 @@ foreach(m IN LISTS FLAPSIM_MODULES)
 endforeach()
 
 # Tests mirror the modules: tests/<module>/CMakeLists.txt.
+# tests/validation holds the validation cases run through the CLI (and the tests of the
+# validation library): it needs the executable.
 set(test_dirs ${FLAPSIM_MODULES})
+list(REMOVE_ITEM test_dirs validation)
 if(TARGET flapsim)
   list(APPEND test_dirs validation)
 endif()

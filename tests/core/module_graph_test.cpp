@@ -25,9 +25,12 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"control", {"core"}},
     {"wake", {"vpm", "core"}},
     {"coupling", {"bird", "liftingline", "vpm", "multibody", "control", "wake", "polar", "geometry", "io", "core"}},
+    // Validation drivers, reference solutions and studies: may use every physics module.
+    {"validation", {"coupling", "bird", "liftingline", "vpm", "multibody", "control", "wake", "polar",
+                    "geometry", "io", "core"}},
     // Scenario kinds glue everything together for `flapsim run` / `validate`.
-    {"cases", {"scenario", "io", "coupling", "bird", "liftingline", "vpm", "multibody", "control", "wake",
-               "polar", "geometry", "core"}},
+    {"cases", {"scenario", "io", "validation", "coupling", "bird", "liftingline", "vpm", "multibody",
+               "control", "wake", "polar", "geometry", "core"}},
     {"app", {"scenario", "io", "core"}},
 };
 
