@@ -61,3 +61,26 @@ TEST(PeriodAverage, NotFullBeforeAPeriodAndRejectsTimeGoingBack) {
   EXPECT_THROW(avg.push(0.5, v1(1)), std::invalid_argument);
   EXPECT_THROW(PeriodAverage(0.0), std::invalid_argument);
 }
+
+TEST(PeriodAverage, HeldValuesAreIntegratedExactly) {
+  // A piecewise-constant signal (a load held over each step): the mean over the last period is
+  // the sum of value x overlap with the window, exact but for round-off; a window start inside
+  // an interval counts only its part.
+  const double T = 1.0, dt = 0.3;
+  PeriodAverage avg(T);
+  double t = 0;
+  for (int i = 0; i < 5; ++i, t += dt) avg.push_held(t, t + dt, v1(i));
+  // Intervals [0,.3]:0 [.3,.6]:1 [.6,.9]:2 [.9,1.2]:3 [1.2,1.5]:4; window [0.5, 1.5].
+  ASSERT_TRUE(avg.full());
+  EXPECT_NEAR(avg.mean()[0], (0.1 * 1 + 0.3 * 2 + 0.3 * 3 + 0.3 * 4) / 1.0, 1e-12);
+}
+
+TEST(PeriodAverage, HeldValuesBeforeAFullPeriodAverageWhatIsCovered) {
+  PeriodAverage avg(1.0);
+  avg.push_held(0.2, 0.4, v1(1));
+  avg.push_held(0.4, 0.5, v1(4));
+  EXPECT_FALSE(avg.full());
+  EXPECT_NEAR(avg.mean()[0], (0.2 * 1 + 0.1 * 4) / 0.3, 1e-12);
+  EXPECT_ANY_THROW(avg.push_held(0.6, 0.7, v1(0)));  // a gap
+  EXPECT_ANY_THROW(avg.push(0.8, v1(0)));            // the other form
+}

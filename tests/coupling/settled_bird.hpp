@@ -26,7 +26,7 @@ struct SettledBird {
   explicit SettledBird(const bird::GaitParams& p = figure6(), const bird::GaitRelations& rel = {},
                        double gait_t0 = 0.0)
       : b(bird::build_bird(bird::BirdSpec{})),
-        gait(p, rel, 0.25, gait_t0),
+        gait(p, rel, bird::kGaitBlendTime, gait_t0),
         motion(bird::gait_motion(b, gait, gait)),
         s(b.model),
         d(b.model),

@@ -37,10 +37,11 @@ struct FeatherSpec {
 
 struct AnatomySpec {
   // ---- body: ellipsoid of revolution about X ------------------------------------------
-  double body_mass = 1.1;              ///< kg (section 3)
-  double body_frontal_area = 9.19e-3;  ///< m², S_b of section 3: π b c with b = c
-  double body_density = 1000.0;        ///< kg/m³; with the mass it sets the semi-axis a
-  Vec3 shoulder_B{0.0, 0.0541, 0.0};   ///< right shoulder in body axes, m (left: y negated)
+  double body_mass = 1.1;                ///< kg (section 3)
+  double body_frontal_area = 9.19e-3;    ///< m², S_b of section 3: π b c with b = c
+  double body_drag_coefficient = 0.291;  ///< C_D,body of the body drag (eq. 5, section 3)
+  double body_density = 1000.0;          ///< kg/m³; with the mass it sets the semi-axis a
+  Vec3 shoulder_B{0.0, 0.0541, 0.0};     ///< right shoulder in body axes, m (left: y negated)
 
   // ---- wing bones (cylinders) -----------------------------------------------------------
   double wing_mass = 0.05;  ///< kg per wing, split over the bones by length

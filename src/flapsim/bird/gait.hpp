@@ -40,6 +40,9 @@ struct GaitParams {
 
 /// Relations of section 4.1 giving the dependent parameters from A_sX (dimensionless ratios,
 /// angles in rad).
+/// Default duration (s) of a transition between gait parameters.
+inline constexpr double kGaitBlendTime = 0.25;
+
 struct GaitRelations {
   double q0_sX = 0.0;  ///< rad
   double A_sZ_per_A_sX = 0.5;
@@ -67,8 +70,8 @@ struct WingMotion {
 class Gait {
  public:
   /// initial: parameters from t0 (s) on; blend_time T_b (s, > 0): duration of a transition.
-  explicit Gait(const GaitParams& initial, const GaitRelations& rel = {}, double blend_time = 0.25,
-                double t0 = 0.0);
+  explicit Gait(const GaitParams& initial, const GaitRelations& rel = {},
+                double blend_time = kGaitBlendTime, double t0 = 0.0);
 
   /// From time t (s) on, move smoothly to `target`. t must not precede the previous call.
   void set_target(double t, const GaitParams& target);

@@ -46,18 +46,25 @@ vpm::VpmOptions flow_options(const CouplingOptions& o) {
 CoupledBird::CoupledBird(const CouplingOptions& o)
     : o_(o),
       bird_(fb::build_bird(checked_spec(o))),
-      gait_(o.gait, o.relations, 0.25, -1.0),
+      gait_(o.gait, o.relations, o.gait_blend_time, -1.0),
       s_(bird_.model),
       integ_(bird_.model),
       d_(bird_.model),
       d_lines_(bird_.model),
-      loads_(bird_.model) {
+      loads_(bird_.model),
+      drag_{o.bird.anatomy.body_drag_coefficient, o.bird.anatomy.body_frontal_area},
+      qdd_(VecX::Zero(bird_.model.nq)),
+      u_flow_(2) {
   o_.line.rho = o.rho;
   o_.line.nu = o.nu;
+  // The one grid spacing: the lines shed and spread their vorticity at the flow's resolution.
+  const double h = o_.vpm.grid.h;
+  o_.line.spacing = h;
+  o_.line.delta = o_.vpm.eps_over_h * h;
+  o_.line.particle_volume = h * h * h;
   motion_ = fb::gait_motion(bird_, gait_, gait_);
   const mb::Model& m = bird_.model;
-  VecX qdd = VecX::Zero(m.nq);
-  motion_(0.0, s_.q, s_.qd, qdd);
+  motion_(0.0, s_.q, s_.qd, qdd_);
   fb::settle_feathers(bird_, s_);
   flow_ = std::make_unique<vpm::VpmSolver>(flow_options(o_));
   lines_.resize(2);
@@ -66,9 +73,9 @@ CoupledBird::CoupledBird(const CouplingOptions& o)
     lines_[side].polar = o_.polar;
   }
   // The line one step before the start (the gait at -dt, feathers as settled at 0), so that the
-  // first step's finite-difference velocities are those of the gait.
+  // first step's velocities are those of the gait.
   mb::State sp = s_;
-  motion_(-o_.dt, sp.q, sp.qd, qdd);
+  motion_(-o_.dt, sp.q, sp.qd, qdd_);
   sp.t = -o_.dt;
   mb::forward_kinematics(m, sp.q, sp.qd, d_);
   for (int side = 0; side < 2; ++side) {
@@ -87,45 +94,63 @@ Vec3 CoupledBird::cog() const {
 }
 
 const StepReport& CoupledBird::step() {
-  const mb::Model& m = bird_.model;
-  const double dt = o_.dt;
   auto t0 = Clock::now();
   r_ = StepReport{};
   r_.t = s_.t;
-
-  // 1-2. gait and multibody state at t_n (the driven coordinates were set by the last step).
-  VecX qdd = VecX::Zero(m.nq);
-  motion_(s_.t, s_.q, s_.qd, qdd);
-  mb::forward_kinematics(m, s_.q, s_.qd, d_lines_);
-  {  // the bird must be upright and inside the flow grid (freed body coordinates)
-    const double pitch = s_.q[bird_.body_coord[fb::kBodyPitch]],
-                 roll = s_.q[bird_.body_coord[fb::kBodyRoll]];
-    if (!(std::abs(pitch) < kPi / 2 && std::abs(roll) < kPi / 2)) {
-      r_.status = Status::tumbled;
-      r_.status_detail =
-          "body attitude (|pitch| or |roll| >= 90 deg) at step " + std::to_string(n_);
-      return r_;
-    }
-    const vpm::Grid& g = flow_->grid();
-    const double margin = 3 * g.h;
-    for (int side = 0; side < 2; ++side)
-      for (const Vec3& x : {fb::wingtip_position(bird_, d_lines_, side), cog()}) {
-        bool inside = true;
-        for (int a = 0; a < 3; ++a)
-          inside = inside && x[a] > g.origin[a] + margin &&
-                   x[a] < g.origin[a] + (g.n[a] - 1) * g.h - margin;
-        if (!inside) {
-          r_.status = Status::left_domain;
-          r_.status_detail =
-              "bird position (wing tip or CoG) outside the flow grid at step " + std::to_string(n_);
-          return r_;
-        }
-      }
-  }
+  if (!pose_at_t_n()) return r_;
   lap(t0, times_.gait_multibody);
+  extract_lines();  // times its stages 3 and 4 itself
+  t0 = Clock::now();
+  sample_flow();
+  lap(t0, times_.flow_sample);
+  solve_circulation();
+  lap(t0, times_.circulation);
+  load_the_feathers();
+  lap(t0, times_.feathers);
+  advance_multibody();
+  lap(t0, times_.multibody_step);
+  advance_flow();
+  lap(t0, times_.vpm_step);
+  ++n_;
+  return r_;
+}
 
-  // 3-4. wing geometry (contours of both wings, inside extract_wing_line) and lifting lines:
-  // extraction (warm start: the previous line), twist, velocities.
+// 1-2. gait and multibody state at t_n (the driven coordinates were set by the last step).
+bool CoupledBird::pose_at_t_n() {
+  const mb::Model& m = bird_.model;
+  qdd_.setZero();
+  motion_(s_.t, s_.q, s_.qd, qdd_);
+  mb::forward_kinematics(m, s_.q, s_.qd, d_lines_);
+  // The bird must be upright and inside the flow grid (freed body coordinates).
+  const double pitch = s_.q[bird_.body_coord[fb::kBodyPitch]],
+               roll = s_.q[bird_.body_coord[fb::kBodyRoll]];
+  if (!(std::abs(pitch) < kPi / 2 && std::abs(roll) < kPi / 2)) {
+    r_.status = Status::tumbled;
+    r_.status_detail = "body attitude (|pitch| or |roll| >= 90 deg) at step " + std::to_string(n_);
+    return false;
+  }
+  const vpm::Grid& g = flow_->grid();
+  const double margin = 3 * g.h;
+  for (int side = 0; side < 2; ++side)
+    for (const Vec3& x : {fb::wingtip_position(bird_, d_lines_, side), cog()}) {
+      bool inside = true;
+      for (int a = 0; a < 3; ++a)
+        inside = inside && x[a] > g.origin[a] + margin &&
+                 x[a] < g.origin[a] + (g.n[a] - 1) * g.h - margin;
+      if (!inside) {
+        r_.status = Status::left_domain;
+        r_.status_detail =
+            "bird position (wing tip or CoG) outside the flow grid at step " + std::to_string(n_);
+        return false;
+      }
+    }
+  return true;
+}
+
+// 3-4. wing geometry (contours of both wings, inside extract_wing_line) and lifting lines:
+// extraction (warm start: the previous line), twist, velocities.
+void CoupledBird::extract_lines() {
+  auto t0 = Clock::now();
   const Vec3 c = cog();
   double contour_s = 0;
   for (int side = 0; side < 2; ++side) {
@@ -143,30 +168,32 @@ const StepReport& CoupledBird::step() {
     // finite differences.
     const geo::WingContour contour = geo::build_wing_contour(wing_points(bird_, d_lines_, side));
     const auto motion = o_.contour_velocities
-                            ? geo::contour_motion(contour_prev_[side], line_[side], dt)
-                            : geo::finite_difference_motion(prev_[side], line_[side], dt);
+                            ? geo::contour_motion(contour_prev_[side], line_[side], o_.dt)
+                            : geo::finite_difference_motion(prev_[side], line_[side], o_.dt);
     contour_prev_[side] = contour;
     lines_[side].geometry = to_line_geometry(line_[side], motion, side);
     lines_[side].moment_point = c;
     prev_[side] = line_[side];
   }
-  have_prev_ = true;
   lap(t0, times_.lines);
   times_.lines -= contour_s;  // stage 3 (contours) ran inside extract_wing_line
   times_.geometry += contour_s;
+}
 
-  // 5. flow sample: free stream + wake at the points of both lines.
-  std::vector<Vec3> x, u;
+// 5. flow sample: free stream + wake at the points of both lines.
+void CoupledBird::sample_flow() {
+  x_.clear();
   for (const auto& L : lines_)
-    for (const auto& p : L.geometry) x.push_back(p.x);
-  flow_->sample_velocity(x, u, vpm::Include::WakeOnly);
-  std::vector<std::vector<Vec3>> u_flow(2);
-  u_flow[0].assign(u.begin(), u.begin() + lines_[0].geometry.size());
-  u_flow[1].assign(u.begin() + lines_[0].geometry.size(), u.end());
-  lap(t0, times_.flow_sample);
+    for (const auto& p : L.geometry) x_.push_back(p.x);
+  flow_->sample_velocity(x_, u_, vpm::Include::WakeOnly);
+  const std::size_t n0 = lines_[0].geometry.size();
+  u_flow_[0].assign(u_.begin(), u_.begin() + n0);
+  u_flow_[1].assign(u_.begin() + n0, u_.end());
+}
 
-  // 6. circulation and forces.
-  const ll::StepReport sr = ll::solve_step(lines_, u_flow, o_.line, dt);
+// 6. circulation and forces.
+void CoupledBird::solve_circulation() {
+  const ll::StepReport sr = ll::solve_step(lines_, u_flow_, o_.line, o_.dt);
   r_.newton_iterations = sr.iterations;
   r_.converged = sr.converged;
   r_.newton_residual = sr.residual;
@@ -179,9 +206,11 @@ const StepReport& CoupledBird::step() {
     for (std::size_t k = 0; k < R.points.size(); ++k)
       r_.power_aero -= R.points[k].force.dot(lines_[side].geometry[k].v);
   }
-  lap(t0, times_.circulation);
+}
 
-  // 7. feather loads (+ body drag at the CoG; gravity is in the model), torques and power.
+// 7. feather loads (+ body drag at the CoG; gravity is in the model), torques and power.
+void CoupledBird::load_the_feathers() {
+  const mb::Model& m = bird_.model;
   loads_.clear();
   for (int side = 0; side < 2; ++side) {
     const auto feathers = feather_segments(bird_, d_lines_, side);
@@ -199,13 +228,11 @@ const StepReport& CoupledBird::step() {
       loads_.add(fi.frame, 0.5 * (fi.root_frame + fi.tip_frame), fl[k].force, fl[k].moment);
     }
   }
-  {
-    const int b = bird_.body;
-    const Vec3 com = m.frames[b].com;
-    const Vec3 v_body = mb::point_velocity(d_lines_, b, com);
-    r_.drag_body = geo::body_drag(o_.drag, o_.rho, Vec3(-o_.U0, 0, 0) - v_body);
-    loads_.add(b, com, r_.drag_body);
-  }
+  const int b = bird_.body;
+  const Vec3 com = m.frames[b].com;
+  const Vec3 v_body = mb::point_velocity(d_lines_, b, com);
+  r_.drag_body = geo::body_drag(drag_, o_.rho, Vec3(-o_.U0, 0, 0) - v_body);
+  loads_.add(b, com, r_.drag_body);
   integ_.evaluate(m, motion_, loads_, s_, d_);
   const auto Pj = fb::joint_power(bird_, s_.q, s_.qd, d_.tau);
   for (int side = 0; side < 2; ++side) {
@@ -216,32 +243,34 @@ const StepReport& CoupledBird::step() {
     }
     r_.power += r_.power_wing[side];
   }
-  lap(t0, times_.feathers);
+}
 
-  // 8. multibody step t_n -> t_{n+1} (substeps; loads held constant in I).
-  const double h = dt / o_.mb_substeps;
+// 8. multibody step t_n -> t_{n+1} (substeps; loads held constant in I).
+void CoupledBird::advance_multibody() {
+  const mb::Model& m = bird_.model;
+  const double h = o_.dt / o_.mb_substeps;
   for (int i = 0; i < o_.mb_substeps; ++i) integ_.step_rk4(m, motion_, loads_, h, s_, d_);
   for (int i = 0; i < m.nq; ++i)
     if (!std::isfinite(s_.q[i])) throw RunError(n_, "multibody state", "non-finite coordinate");
-  lap(t0, times_.multibody_step);
+}
 
-  // 9. VPM step with the new shed and bound vorticity.
-  std::vector<ll::VortexParticle> shed, bound;
-  ll::shed_particles(lines_, o_.line, shed);
-  ll::bound_particles(lines_, o_.line, bound);
-  std::vector<Vec3> px, pa;
-  for (const auto& p : shed) px.push_back(p.x), pa.push_back(p.alpha);
-  if (!px.empty()) flow_->add_particles(px, pa, 0.0);
-  px.clear();
-  pa.clear();
-  for (const auto& p : bound) px.push_back(p.x), pa.push_back(p.alpha);
-  flow_->set_bound_vorticity(px, pa, 0.0);
+// 9. VPM step with the new shed and bound vorticity.
+void CoupledBird::advance_flow() {
+  shed_.clear();
+  bound_.clear();
+  ll::shed_particles(lines_, o_.line, shed_);
+  ll::bound_particles(lines_, o_.line, bound_);
+  px_.clear();
+  pa_.clear();
+  for (const auto& p : shed_) px_.push_back(p.x), pa_.push_back(p.alpha);
+  if (!px_.empty()) flow_->add_particles(px_, pa_, 0.0);
+  px_.clear();
+  pa_.clear();
+  for (const auto& p : bound_) px_.push_back(p.x), pa_.push_back(p.alpha);
+  flow_->set_bound_vorticity(px_, pa_, 0.0);
   ll::end_step(lines_);
-  flow_->step(dt);
+  flow_->step(o_.dt);
   r_.particles = flow_->particles().size();
-  lap(t0, times_.vpm_step);
-  ++n_;
-  return r_;
 }
 
 void total_load(const mb::Loads& loads, const mb::Data& d, const Vec3& o, Vec3& force,

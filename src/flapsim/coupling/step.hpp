@@ -7,8 +7,10 @@
 //   3. geometry      wing contours of both wings (geometry::build_wing_contour from the
 //                    skeleton and feather tips; the left wing is the mirror image);
 //   4. lines         lifting-line extraction (appendix C, warm-started from the previous step,
-//                    with the forearm twist of the wrist rotation) and point velocities by
-//                    first-order finite differences from the previous step's line;
+//                    with the forearm twist of the wrist rotation) and the point velocities: by
+//                    default the contour's motion under each section over the step
+//                    (geometry::contour_motion), or the paper's first-order differences of the
+//                    line points (CouplingOptions::contour_velocities = false);
 //   5. flow sample   u at the line points: VpmSolver::sample_velocity(WakeOnly) (free stream +
 //                    free vorticity); the lines add their own other segments (Biot-Savart)
 //                    inside the circulation solve;
@@ -56,10 +58,16 @@ class VpmSolver;
 
 namespace flapsim::coupling {
 
+// Resolution: the flow grid's spacing h (vpm.grid.h) is the one spacing of the model: the
+// lines shed panels of about h, with the core and particle volume of the grid (line.spacing,
+// line.delta = vpm.eps_over_h h, line.particle_volume = h^3 are set from it). coupling/
+// resolution.hpp sizes the grid and dt for a run.
 struct CouplingOptions {
-  bird::BirdSpec bird;    ///< feathers must be on; body roles Locked by default
+  bird::BirdSpec bird;    ///< feathers must be on; body roles Locked by default; its anatomy
+                          ///< holds the body drag's C_D and frontal area (eq. 5)
   bird::GaitParams gait;  ///< rad, Hz
   bird::GaitRelations relations;
+  double gait_blend_time = bird::kGaitBlendTime;  ///< s, transitions between gait parameters
   double U0 = 15.0;      ///< m/s, flight speed (free stream (-U0, 0, 0) in D)
   double rho = 1.225;    ///< kg/m^3
   double nu = 1.48e-5;   ///< m^2/s
@@ -67,14 +75,13 @@ struct CouplingOptions {
   int mb_substeps = 1;   ///< multibody RK4 steps per flow step
   int line_points = 24;  ///< lifting-line points per wing (root and tip included)
   /// Start each step's extraction with the previous step's tangent baseline (true) or always
-  /// with 1 chord (false, session-1 behaviour); see extract_wing_line.
+  /// with 1 chord (false); see extract_wing_line.
   bool sticky_baseline = true;
   /// Line point velocities from the contour's motion under each section (default; geometry::
   /// contour_motion) or, false, from the line points' finite differences (the paper's scheme).
   bool contour_velocities = true;
   vpm::VpmOptions vpm;           ///< grid, kernels, outflow; u_inf and nu are set from U0, nu
-  liftingline::LineParams line;  ///< rho and nu are set from above
-  geometry::BodyDragParams drag{0.291, 9.19e-3};
+  liftingline::LineParams line;  ///< rho, nu, spacing, delta, particle_volume set from above
   std::shared_ptr<const polar::Polar> polar;  ///< AS6092 (TabulatedPolar)
 };
 
@@ -142,6 +149,15 @@ class CoupledBird {
   Vec3 cog() const;  ///< m, body centre of gravity at the last line solve
 
  private:
+  // The stages of step(), in order (see the top of this file).
+  bool pose_at_t_n();        ///< 1-2; false (status set) if the bird tumbled or left the grid
+  void extract_lines();      ///< 3-4
+  void sample_flow();        ///< 5
+  void solve_circulation();  ///< 6
+  void load_the_feathers();  ///< 7
+  void advance_multibody();  ///< 8
+  void advance_flow();       ///< 9
+
   CouplingOptions o_;
   bird::Bird bird_;
   bird::Gait gait_;
@@ -155,7 +171,12 @@ class CoupledBird {
   std::vector<liftingline::Line> lines_;
   std::array<geometry::LiftingLine, 2> line_, prev_;
   std::array<double, 2> baseline_{1.0, 1.0};  ///< tangent baseline of the previous line
-  bool have_prev_ = false;
+  geometry::BodyDragParams drag_;
+  // Buffers of the stages, allocated once.
+  VecX qdd_;
+  std::vector<Vec3> x_, u_, px_, pa_;
+  std::vector<std::vector<Vec3>> u_flow_;  ///< [side][point]
+  std::vector<liftingline::VortexParticle> shed_, bound_;
   StageTimes times_;
   StepReport r_;
   long n_ = 0;

@@ -1,4 +1,4 @@
-#include "flapsim/cases/bird_control_volume.hpp"
+#include "flapsim/coupling/control_volume.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "flapsim/vpm/poisson.hpp"
 #include "flapsim/vpm/solver.hpp"
 
-namespace flapsim::cases {
+namespace flapsim::coupling {
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -56,9 +56,8 @@ struct BirdControlVolume::Impl {
   vpm::Particles parts;
 };
 
-BirdControlVolume::BirdControlVolume(coupling::CoupledBird& bird,
-                                     const std::vector<wake::Box>& boxes, const Vec3& x_ref_D,
-                                     const std::string& where, bool curl_of_u)
+BirdControlVolume::BirdControlVolume(CoupledBird& bird, const std::vector<wake::Box>& boxes,
+                                     const Vec3& x_ref_D, const std::string& where, bool curl_of_u)
     : impl_(std::make_unique<Impl>()), curl_of_u_(curl_of_u) {
   FLAPSIM_CHECK(!boxes.empty(), "control volume: no box");
   const vpm::Grid& g = bird.flow().grid();
@@ -101,7 +100,7 @@ BirdControlVolume::BirdControlVolume(coupling::CoupledBird& bird,
 
 BirdControlVolume::~BirdControlVolume() = default;
 
-void BirdControlVolume::before_step(coupling::CoupledBird& bird) {
+void BirdControlVolume::before_step(CoupledBird& bird) {
   const auto t0 = Clock::now();
   vpm::VpmSolver& f = bird.flow();
   const vpm::Grid& g = f.grid();
@@ -121,7 +120,7 @@ void BirdControlVolume::before_step(coupling::CoupledBird& bird) {
   seconds_ += since(t0);
 }
 
-void BirdControlVolume::after_step(coupling::CoupledBird& bird, double t_n) {
+void BirdControlVolume::after_step(CoupledBird& bird, double t_n) {
   const auto t0 = Clock::now();
   Impl& m = *impl_;
   // The particles the step handed the flow (liftingline keeps this step's sheet and circulation
@@ -168,4 +167,4 @@ Vec3 profile_drag_force(const std::vector<liftingline::Line>& lines, double rho)
   return f;
 }
 
-}  // namespace flapsim::cases
+}  // namespace flapsim::coupling

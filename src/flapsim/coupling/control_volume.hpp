@@ -30,7 +30,7 @@
 #include "flapsim/coupling/step.hpp"
 #include "flapsim/wake/control_volume.hpp"
 
-namespace flapsim::cases {
+namespace flapsim::coupling {
 
 class BirdControlVolume {
  public:
@@ -39,14 +39,14 @@ class BirdControlVolume {
   /// the particles' omega, so that omega and u are exactly the pair the identities of eq. 17
   /// assume (the particle field is solenoidal only up to the reprojection interval).
   /// Throws InputError (where) if a box does not fit.
-  BirdControlVolume(coupling::CoupledBird& bird, const std::vector<wake::Box>& boxes,
-                    const Vec3& x_ref_D, const std::string& where, bool curl_of_u = false);
+  BirdControlVolume(CoupledBird& bird, const std::vector<wake::Box>& boxes, const Vec3& x_ref_D,
+                    const std::string& where, bool curl_of_u = false);
   ~BirdControlVolume();
 
   /// Call right before bird.step() (copies the free wake of t_n).
-  void before_step(coupling::CoupledBird& bird);
+  void before_step(CoupledBird& bird);
   /// Call right after bird.step() returned the report of t_n (ok status).
-  void after_step(coupling::CoupledBird& bird, double t_n);
+  void after_step(CoupledBird& bird, double t_n);
 
   /// The force at the previous sample (t_{n-1}) once three samples are in.
   bool ready() const { return cv_.front().ready(); }
@@ -73,4 +73,4 @@ class BirdControlVolume {
 /// force that has no vortical signature in the wake (paper section 2.2).
 Vec3 profile_drag_force(const std::vector<liftingline::Line>& lines, double rho);
 
-}  // namespace flapsim::cases
+}  // namespace flapsim::coupling

@@ -1,0 +1,43 @@
+#include "flapsim/coupling/resolution.hpp"
+
+#include <cmath>
+
+#include "flapsim/core/error.hpp"
+
+namespace flapsim::coupling {
+
+long steps_per_period(double T, double U0, const Resolution& r) {
+  return std::lround(std::ceil(T * U0 / (r.cfl * r.h) - 1e-9));
+}
+
+CouplingOptions apply(const CouplingOptions& model, const Resolution& r, const Domain& d) {
+  if (!(r.h > 0 && r.cfl > 0 && r.core_over_h > 0 && r.mb_dt_max > 0 && r.line_points >= 3))
+    throw InputError("resolution", "h, cfl, core_over_h, mb_dt_max must be > 0, line_points >= 3");
+  if (!(d.front > 0 && d.half_width > 0 && d.half_height > 0 && d.bird_behind >= 0 &&
+        d.wake_periods > 0 && d.outflow_length > 0))
+    throw InputError("domain", "every extent of the domain must be positive");
+  CouplingOptions o = model;
+  const double T = 1.0 / o.gait.f, h = r.h;
+  const long spp = steps_per_period(T, o.U0, r);
+  o.dt = T / spp;
+  o.mb_substeps = static_cast<int>(std::ceil(o.dt / r.mb_dt_max - 1e-9));
+  o.line_points = r.line_points;
+  o.line.spacing = h;
+  o.line.delta = r.core_over_h * h;
+  o.line.particle_volume = h * h * h;
+  // Grid: the body at the origin; the bird, wake_periods of wake and the outflow zone behind.
+  const double back = d.wake_periods * o.U0 * T + d.outflow_length + d.bird_behind;
+  o.vpm.grid.h = h;
+  o.vpm.grid.origin = Vec3(-back, -d.half_width, -d.half_height);
+  o.vpm.grid.n = {static_cast<int>(std::ceil((back + d.front) / h)) + 1,
+                  static_cast<int>(std::ceil(2 * d.half_width / h)) + 1,
+                  static_cast<int>(std::ceil(2 * d.half_height / h)) + 1};
+  o.vpm.eps_over_h = r.core_over_h;
+  o.vpm.outflow.enabled = true;
+  o.vpm.outflow.length = d.outflow_length;
+  // The zone damps the wake over the time the free stream takes to cross a quarter of it.
+  o.vpm.outflow.rate = 4 * o.U0 / d.outflow_length;
+  return o;
+}
+
+}  // namespace flapsim::coupling

@@ -1,0 +1,262 @@
+#include "flapsim/coupling/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+
+#include "flapsim/control/period_average.hpp"
+#include "flapsim/core/error.hpp"
+#include "flapsim/coupling/control_volume.hpp"
+#include "flapsim/coupling/run_output.hpp"
+#include "flapsim/io/output.hpp"
+#include "flapsim/liftingline/line.hpp"
+#include "flapsim/vpm/solver.hpp"
+#include "flapsim/wake/frozen_wake.hpp"
+
+namespace flapsim::coupling {
+
+namespace {
+
+/// The reference area S (m^2, both wings), span (m) and body drag (N) at t = 0.
+void reference_geometry(const CoupledBird& bird, const StepReport& r, RunResult& out) {
+  for (const auto& L : bird.lines()) {
+    const auto w = liftingline::span_weights(L.geometry);
+    for (std::size_t k = 0; k < w.size(); ++k) out.S += L.geometry[k].chord * w[k];
+    out.span += liftingline::line_length(L.geometry);
+  }
+  out.cbar = out.S / out.span;
+  out.body_drag = r.drag_body.norm();
+}
+
+void count(const CoupledBird& bird, const StepReport& r, SolverHealth& h) {
+  h.all_converged = h.all_converged && r.converged;
+  h.max_residual = std::max(h.max_residual, r.newton_residual);
+  h.unconverged_steps += r.converged ? 0 : 1;
+  h.extraction_fallbacks += r.extraction_fallbacks;
+  h.extraction_attempts += r.extraction_attempts;
+  h.baseline_switches += r.extraction_baseline_switches;
+  h.polar_extended += r.polar_extended;
+  for (const auto& L : bird.lines()) h.line_point_steps += long(L.geometry.size());
+}
+
+/// u_D (m/s): the flow's velocity with the free stream.
+vpm::VectorField total_velocity(vpm::VpmSolver& f) {
+  vpm::VectorField u = f.wake_velocity();
+  const Vec3 u_inf = f.options().u_inf;
+  for (int c = 0; c < 3; ++c)
+    for (double& x : u.c[c]) x += u_inf[c];
+  return u;
+}
+
+/// The control-volume diagnostic of a run. The force of step i is known after step i + 1
+/// (central difference of the impulse): its CSV row waits (pending) until then, and one extra
+/// step, not part of the run, closes the last one.
+class CvRecorder {
+ public:
+  CvRecorder(CoupledBird& bird, const DiagnosticsSpec& d, long spp, long nsteps, int periods,
+             ControlVolumeSummary& sum, LastPeriod& last)
+      : spp_(spp), nsteps_(nsteps), sum_(sum), last_(last) {
+    // Ahead of the outflow zone (its damping is no flow physics) with 2 h to spare.
+    const vpm::Grid& g = bird.flow().grid();
+    const double zone_end = g.origin.x() + bird.options().vpm.outflow.length + 2 * g.h;
+    for (const wake::Box& b : d.cv_boxes)
+      if (b.lo.x() < zone_end)
+        throw InputError(d.cv_where, "the control-volume box reaches into the outflow zone (x < " +
+                                         std::to_string(zone_end) + " m)");
+    cv_ = std::make_unique<BirdControlVolume>(bird, d.cv_boxes, Vec3::Zero(), d.cv_where,
+                                              d.cv_curl_u);
+    for (std::size_t k = 0; k < cv_->boxes(); ++k) sum.boxes.push_back(cv_->box(k).snapped_box());
+    sum.sub_grid_nodes = cv_->sub_grid().n;
+    for (int k = 0; k < periods; ++k) means_.emplace_back(bird.options().dt * spp);
+    counts_.assign(periods, 0);
+    rho_ = bird.options().rho;
+    dt_ = bird.options().dt;
+  }
+  void before_step(CoupledBird& bird) { cv_->before_step(bird); }
+  void after_step(CoupledBird& bird, double t_n) { cv_->after_step(bird, t_n); }
+  /// Holds step's row until its force is known.
+  void hold(long step, std::vector<double> row, const CoupledBird& bird) {
+    pending_ = std::move(row);
+    pending_step_ = step;
+    pending_drag_ = profile_drag_force(bird.lines(), rho_);
+  }
+  /// Completes the pending row (with the force if known) and writes it.
+  void flush(bool known, io::CsvWriter* csv) {
+    if (pending_.empty()) return;
+    Vec3 F = Vec3::Constant(std::nan("")), F2 = F;
+    if (known && cv_->ready()) {
+      FLAPSIM_CHECK(std::abs(cv_->box(0).result().t - pending_[0]) < 1e-9,
+                    "control volume: sample out of step with the row");
+      F = cv_->box(0).result().force;
+      if (cv_->boxes() > 1) F2 = cv_->box(1).result().force;
+    }
+    append_cv_columns(pending_, F, F2, pending_drag_);
+    if (csv) csv->row(pending_);
+    const double t = pending_[0];
+    pending_.clear();
+    if (std::isfinite(F.x())) {  // means over the steps that have a CV force
+      VecX v(9);
+      v << F, F2, pending_drag_;
+      means_[pending_step_ / spp_].push_held(t, t + dt_, v);
+      ++counts_[pending_step_ / spp_];
+    }
+    if (pending_step_ >= nsteps_ - spp_) {
+      last_.FX_cv.push_back(F.x());
+      last_.FZ_cv.push_back(F.z());
+      last_.DX_profile.push_back(pending_drag_.x());
+      last_.DZ_profile.push_back(pending_drag_.z());
+    }
+  }
+  /// Fills the summary; periods: the periods the run completed.
+  void finish(std::size_t periods) {
+    sum_.seconds = cv_->seconds();
+    sum_.particles_outside = cv_->particles_outside();
+    for (std::size_t k = 0; k < periods && k < means_.size(); ++k) {
+      CvPeriodMean m;
+      m.n = counts_[k];
+      if (m.n > 0) {
+        const VecX v = means_[k].mean();
+        m.F = v.segment<3>(0), m.F_long = v.segment<3>(3), m.D_profile = v.segment<3>(6);
+      }
+      sum_.periods.push_back(m);
+    }
+  }
+
+ private:
+  std::unique_ptr<BirdControlVolume> cv_;
+  long spp_, nsteps_;
+  ControlVolumeSummary& sum_;
+  LastPeriod& last_;
+  std::vector<control::PeriodAverage> means_;  // one per period
+  std::vector<int> counts_;                    // steps with a CV force, per period
+  std::vector<double> pending_;                // CSV row of the previous step
+  long pending_step_ = 0;
+  Vec3 pending_drag_ = Vec3::Zero();
+  double rho_ = 0, dt_ = 0;
+};
+
+}  // namespace
+
+RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progress) {
+  const auto w0 = std::chrono::steady_clock::now();
+  const CouplingOptions o = apply(spec.model, spec.resolution, spec.domain);
+  CoupledBird bird(o);
+  const double T = 1.0 / o.gait.f;
+  const long spp = std::lround(T / o.dt);
+  const long nsteps = spp * spec.periods;
+  const OutputSpec& os = spec.output;
+  const bool full = os.full;
+  const long snap_every = std::max<long>(1, spp / os.snapshots);
+  RunResult res;
+  res.steps_per_period = spp;
+  res.mb_substeps = o.mb_substeps;
+  res.grid_nodes = bird.flow().grid().size();
+  res.mass = bird.bird().model.total_mass();
+  res.polar = o.polar->describe();
+  res.has_cv = !spec.diagnostics.cv_boxes.empty();
+  std::unique_ptr<CvRecorder> cv;
+  if (res.has_cv)
+    cv = std::make_unique<CvRecorder>(bird, spec.diagnostics, spp, nsteps, spec.periods, res.cv,
+                                      res.last);
+  io::CsvWriter* csv = &out.timeseries(timeseries_columns(res.has_cv), os.series);
+  io::CsvWriter* pts_csv = full ? &out.timeseries(line_point_columns(), "line_points") : nullptr;
+  // Frozen wake (figure 12): a snapshot of the slab [frozen_x, frozen_x + U0 dt] after every
+  // step (the slabs of successive steps tile the wake exactly at any dt).
+  std::unique_ptr<wake::FrozenWake> frozen;
+  if (full && spec.diagnostics.frozen_wake)
+    frozen = std::make_unique<wake::FrozenWake>(bird.flow().grid(), spec.diagnostics.frozen_x,
+                                                o.U0 * o.dt, o.U0);
+  nlohmann::json snaps = nlohmann::json::array();
+  control::PeriodAverage period(T);  // eq. 7 of (F_X, F_Z, M_Y, P), the loads held over a step
+
+  progress.start(spec.label, nsteps);
+  for (long i = 0; i < nsteps + (cv ? 1 : 0); ++i) {
+    if (i == nsteps) res.times = bird.times();  // the extra step is not part of the run
+    if (cv) cv->before_step(bird);
+    const StepReport r = bird.step();
+    if (r.status != Status::ok) {
+      if (i == nsteps) break;
+      res.status = r.status;
+      res.status_detail = r.status_detail;
+      break;
+    }
+    if (frozen) frozen->add_snapshot(bird.flow().time(), bird.flow().vorticity());
+    if (cv) {
+      cv->after_step(bird, r.t);
+      cv->flush(true, csv);
+      if (i == nsteps) break;
+    }
+    const double tT = r.t / T;
+    if (i == 0) reference_geometry(bird, r, res);
+    count(bird, r, res.health);
+    VecX f(4);
+    f << r.force_line.x(), r.force_line.z(), r.moment_cog.y(), r.power;
+    period.push_held(r.t, r.t + o.dt, f);
+    if ((i + 1) % spp == 0) {
+      const VecX m = period.mean();
+      res.periods.push_back({m[0], m[1], m[2], m[3]});
+    }
+    const bool last = i >= nsteps - spp;
+    if (last) {
+      res.last.t_over_T.push_back(tT);
+      res.last.FX.push_back(r.force_line.x());
+      res.last.FZ.push_back(r.force_line.z());
+    }
+    if (pts_csv && last) write_line_points(bird, tT, *pts_csv);
+    std::vector<double> row = timeseries_row(r, tT, bird.flow().diagnostics().lcfl);
+    if (cv)
+      cv->hold(i, std::move(row), bird);
+    else
+      csv->row(row);
+    if (full && os.vtk_every > 0 && i % os.vtk_every == 0) {
+      out.poly("lines", i, r.t, lines_poly(bird));
+      out.poly("skeleton", i, r.t, skeleton_poly(bird.bird(), bird.data_at_lines()));
+      out.poly("feathers", i, r.t, feathers_poly(bird.bird(), bird.data_at_lines()));
+    }
+    if (full && os.field_every > 0 && (i + 1) % os.field_every == 0) {
+      vpm::VpmSolver& fl = bird.flow();
+      const vpm::VectorField u = total_velocity(fl);
+      out.field("wake", i + 1, r.t + o.dt, wake_image(fl.grid(), fl.vorticity(), &u));
+    }
+    if (full && last && (i - (nsteps - spp)) % snap_every == 0)
+      snaps.push_back(wing_snapshot(bird, tT));
+    progress.update(i + 1, r.t + o.dt);
+    res.steps = i + 1;
+  }
+  progress.finish();
+  if (cv) {
+    cv->flush(false, csv);  // after a failed step: the row without its CV force
+    cv->finish(res.periods.size());
+  }
+  if (!(cv && res.steps == nsteps)) res.times = bird.times();
+  res.particles = bird.flow().particles().size();
+  res.health.cfl_violations = bird.flow().cfl_violations();
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  if (frozen && frozen->snapshots() > 0) {  // the computed wake and the frozen one, same time
+    vpm::VpmSolver& f = bird.flow();
+    const vpm::VectorField fz = frozen->assemble(f.time());
+    const long step = f.step_count();
+    const vpm::VectorField u = total_velocity(f);
+    out.field("wake_final", step, f.time(), wake_image(f.grid(), f.vorticity(), &u));
+    out.field("wake_frozen", step, f.time(), wake_image(f.grid(), fz, nullptr));
+    write_projection(
+        f.grid(), f.vorticity(), fz, 2,
+        out.timeseries({"x_m", "y_m", "omega_max_real_1_s", "omega_max_frozen_1_s"}, "wake_top"));
+    write_projection(
+        f.grid(), f.vorticity(), fz, 1,
+        out.timeseries({"x_m", "z_m", "omega_max_real_1_s", "omega_max_frozen_1_s"}, "wake_side"));
+  }
+  if (full) {
+    nlohmann::json j;
+    j["frame"] = "I (X forward, Y right wing, Z down), m; right wing";
+    j["snapshots"] = snaps;
+    std::ofstream f(out.path("wing_snapshots.json"));
+    f << j.dump(1);
+    if (!f) throw RunError(-1, "I/O", "cannot write wing_snapshots.json");
+  }
+  return res;
+}
+
+}  // namespace flapsim::coupling

@@ -1,0 +1,131 @@
+// The coupled run: a CoupledBird (step.hpp) flown for a whole number of flapping periods in a
+// VPM domain sized for it, with the period means of eq. 7 and the diagnostics of section 5.1.
+//
+// run_coupled(spec) builds the model from the spec (resolution.hpp: the one grid spacing h sets
+// the flow grid, the line's shedding spacing, its core and the particle volume; dt from the CFL;
+// the domain from the bird's extent and the wake to keep), advances it step by step and, through
+// the hooks of the spec, measures as it goes:
+//   - period means (control::PeriodAverage, eq. 7) of F_X, F_Z, M_Y and the power, one per
+//     period;
+//   - the control-volume force of eq. 17 on boxes around the bird (control_volume.hpp), a
+//     diagnostic that changes nothing in the run;
+//   - the frozen wake of figure 12 (wake/frozen_wake.hpp);
+//   - outputs at their cadence: timeseries.csv (one row per step), the lines, skeleton and
+//     feathers as VTK poly data, the wake as VTK image data, the per-point table of the last
+//     period and wing snapshots (run_output.hpp).
+// It returns a RunResult: what a scenario kind needs to report and check the run.
+//
+// Time and phase: t = 0 is mid-downstroke of the gait (t/T = 0 mod 1). Step n solves the lines
+// at t_n = n dt; its loads hold over [t_n, t_{n+1}] (step.hpp), so a period's mean is the mean
+// of its spp steps' values. Frames: D = I (step.hpp), Z down: lift = -F_Z, thrust = +F_X; M_Y is
+// about the body's centre of gravity, nose up positive.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "flapsim/coupling/resolution.hpp"
+#include "flapsim/coupling/step.hpp"
+#include "flapsim/wake/control_volume.hpp"
+
+namespace flapsim::io {
+class Output;
+class Progress;
+}  // namespace flapsim::io
+
+namespace flapsim::coupling {
+
+/// The diagnostics a run computes besides the bird's own forces.
+struct DiagnosticsSpec {
+  /// Control-volume force (eq. 17) on these boxes (m, frame D; empty: none). The first box is
+  /// the reported one; a second one with another back face shows the box does not matter.
+  std::vector<wake::Box> cv_boxes;
+  bool cv_curl_u = true;     ///< omega = curl u in eq. 17 (false: the particles' omega)
+  std::string cv_where;      ///< scenario key named in errors about the boxes
+  bool frozen_wake = false;  ///< assemble the frozen wake (figure 12) and write it at the end
+  double frozen_x = -0.65;   ///< m, X of the near-wake slab whose snapshots are laid out
+};
+
+/// What a run writes (all into the io::Output it is given).
+struct OutputSpec {
+  std::string series = "timeseries";  ///< name of the per-step CSV
+  bool full = true;                   ///< also VTK, wake fields, line_points.csv and wing snapshots
+  int vtk_every = 4;                  ///< steps between line/skeleton/feathers VTK (0: none)
+  int field_every = 21;               ///< steps between wake .vti (0: none)
+  int snapshots = 8;                  ///< wing snapshots over the last period
+};
+
+struct RunSpec {
+  CouplingOptions model;  ///< the physics; grid, dt, line spacing are set from resolution
+  Resolution resolution;
+  Domain domain;
+  int periods = 5;
+  DiagnosticsSpec diagnostics;
+  OutputSpec output;
+  std::string label = "ibis-fixed";  ///< shown on the progress line
+};
+
+/// Eq. 7 over one flapping period (the loads held over each step).
+struct PeriodMean {
+  double FX = 0, FZ = 0;  ///< N, lifting lines, frame I
+  double MY = 0;          ///< N m, about the CoG
+  double P = 0;           ///< W, both wings' joints
+};
+
+/// The control-volume force's period means (N): the box, the second box, and the lines'
+/// profile drag (the part of their force without a vortical signature in the wake).
+struct CvPeriodMean {
+  Vec3 F = Vec3::Zero(), F_long = Vec3::Zero(), D_profile = Vec3::Zero();
+  int n = 0;  ///< steps with a CV force (the run's first step has none)
+};
+
+/// Per-step values over the last period.
+struct LastPeriod {
+  std::vector<double> t_over_T, FX, FZ;                      ///< lines
+  std::vector<double> FX_cv, FZ_cv, DX_profile, DZ_profile;  ///< control volume (if on)
+};
+
+/// How the solvers fared over the run.
+struct SolverHealth {
+  bool all_converged = true;  ///< every circulation solve converged
+  long unconverged_steps = 0;
+  double max_residual = 0;    ///< of the Newton solves (relative)
+  long polar_extended = 0;    ///< point-steps outside the polar tables' alpha range
+  long line_point_steps = 0;  ///< point-steps in all (both lines)
+  long cfl_violations = 0;    ///< VPM steps above the Lagrangian CFL limit
+  long extraction_fallbacks = 0, extraction_attempts = 0, baseline_switches = 0;
+};
+
+struct ControlVolumeSummary {
+  std::vector<CvPeriodMean> periods;
+  std::vector<wake::Box> boxes;  ///< as snapped to the grid
+  std::array<int, 3> sub_grid_nodes{};
+  double seconds = 0;  ///< wall time of the diagnostic
+  long particles_outside = 0;
+};
+
+struct RunResult {
+  Status status = Status::ok;
+  std::string status_detail;
+  long steps = 0, steps_per_period = 0;
+  int mb_substeps = 0;
+  std::size_t grid_nodes = 0, particles = 0;
+  std::vector<PeriodMean> periods;
+  LastPeriod last;
+  /// Reference quantities at t = 0 (mid-downstroke): wing area of both wings S (m^2), mean
+  /// chord c-bar = S / span (m), body drag (N), the bird's mass (kg).
+  double S = 0, cbar = 0, span = 0, body_drag = 0, mass = 0;
+  std::string polar;  ///< the polar's description
+  SolverHealth health;
+  bool has_cv = false;
+  ControlVolumeSummary cv;
+  StageTimes times;
+  double wall_s = 0;
+};
+
+/// Runs spec.periods periods. Bird leaving the grid or tumbling ends the run early with that
+/// status (not an exception). Throws InputError for a bad spec, RunError for a failed step.
+RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progress);
+
+}  // namespace flapsim::coupling

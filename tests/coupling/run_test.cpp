@@ -1,0 +1,115 @@
+// Tests of the coupled run (coupling/run.hpp) on a coarse grid: the period means are eq. 7 of
+// the steps' loads, the CSV has one row per step with the control-volume force of every step
+// but the first, the resolution reaches every part of the model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <string>
+
+#include "flapsim/core/error.hpp"
+#include "flapsim/coupling/resolution.hpp"
+#include "flapsim/coupling/run.hpp"
+#include "flapsim/io/output.hpp"
+#include "flapsim/polar/tabulated.hpp"
+#include "settled_bird.hpp"
+
+namespace flapsim::coupling {
+namespace {
+
+RunSpec coarse_spec() {
+  RunSpec s;
+  s.model.gait = test::figure6();
+  const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
+  s.model.polar = std::make_shared<polar::TabulatedPolar>(
+      polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",
+                                   d + "as6092_Re180k_N9.pol", d + "as6092_Re250k_N9.pol"}));
+  s.resolution.h = 0.1;  // coarse: speed, not accuracy
+  s.resolution.cfl = 2.0;
+  s.resolution.line_points = 9;
+  s.domain.wake_periods = 0.3;
+  s.domain.half_width = 1.1;  // the wing tips stay 3 h inside the grid
+  s.domain.half_height = 1.0;
+  s.periods = 1;
+  s.output.full = false;
+  return s;
+}
+
+std::string temp_dir(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("flapsim_run_test_" + name);
+  std::filesystem::remove_all(p);
+  return p.string();
+}
+
+std::size_t csv_rows(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(f, line)) ++n;
+  return n - 1;  // header
+}
+
+TEST(Resolution, OneSpacingSetsEveryPart) {
+  const RunSpec s = coarse_spec();
+  const CouplingOptions o = apply(s.model, s.resolution, s.domain);
+  EXPECT_EQ(o.vpm.grid.h, 0.1);
+  EXPECT_EQ(o.vpm.eps_over_h, s.resolution.core_over_h);
+  // dt divides the period and U0 dt / h does not exceed the CFL number.
+  const long spp = steps_per_period(0.25, 15.0, s.resolution);
+  EXPECT_NEAR(o.dt * spp, 0.25, 1e-15);
+  EXPECT_LE(15.0 * o.dt / 0.1, s.resolution.cfl * (1 + 1e-12));
+  EXPECT_GT(15.0 * (0.25 / (spp - 1)) / 0.1, s.resolution.cfl);
+  EXPECT_LE(o.dt / o.mb_substeps, s.resolution.mb_dt_max);
+  // The grid holds the bird, the wake to keep and the outflow zone.
+  const double back =
+      s.domain.wake_periods * 15.0 * 0.25 + s.domain.outflow_length + s.domain.bird_behind;
+  EXPECT_LE(o.vpm.grid.origin.x(), -back + 1e-12);
+  EXPECT_GE(o.vpm.grid.origin.x() + (o.vpm.grid.n[0] - 1) * 0.1, s.domain.front - 1e-12);
+  RunSpec bad = s;
+  bad.resolution.h = -1;
+  EXPECT_THROW(apply(bad.model, bad.resolution, bad.domain), InputError);
+}
+
+TEST(RunCoupled, PeriodMeanIsTheMeanOfTheStepsAndEveryStepHasARow) {
+  RunSpec s = coarse_spec();
+  // Inside the coarse grid with a node to spare (it need not hold the lines whole here).
+  s.diagnostics.cv_boxes.push_back({Vec3(-0.6, -0.75, -0.6), Vec3(0.2, 0.75, 0.6)});
+  const std::string dir = temp_dir("cv");
+  io::Output out(dir);
+  io::Progress progress(false);
+  const RunResult r = run_coupled(s, out, progress);
+  ASSERT_EQ(r.status, Status::ok);
+  ASSERT_EQ(r.periods.size(), 1u);
+  ASSERT_EQ(r.steps, r.steps_per_period);
+  // The loads hold over each step: eq. 7 is the plain mean of the steps' values.
+  ASSERT_EQ(r.last.FX.size(), std::size_t(r.steps_per_period));
+  const double mx = std::accumulate(r.last.FX.begin(), r.last.FX.end(), 0.0) / r.last.FX.size();
+  const double mz = std::accumulate(r.last.FZ.begin(), r.last.FZ.end(), 0.0) / r.last.FZ.size();
+  EXPECT_NEAR(r.periods[0].FX, mx, 1e-12 * std::abs(mz));
+  EXPECT_NEAR(r.periods[0].FZ, mz, 1e-12 * std::abs(mz));
+  // One CSV row per step, each with its control-volume force except the first (it needs the
+  // sample before it): the extra closing step is not a row.
+  EXPECT_EQ(csv_rows(dir + "/timeseries.csv"), std::size_t(r.steps));
+  ASSERT_TRUE(r.has_cv);
+  ASSERT_EQ(r.cv.periods.size(), 1u);
+  EXPECT_EQ(r.cv.periods[0].n, r.steps - 1);
+  ASSERT_EQ(r.last.FX_cv.size(), std::size_t(r.steps));
+  EXPECT_TRUE(std::isnan(r.last.FX_cv.front()));
+  for (std::size_t i = 1; i < r.last.FX_cv.size(); ++i) EXPECT_TRUE(std::isfinite(r.last.FX_cv[i]));
+  EXPECT_GT(r.S, 0.0);
+  EXPECT_NEAR(r.cbar, r.S / r.span, 1e-15);
+}
+
+TEST(RunCoupled, AControlVolumeInTheOutflowZoneIsBadInput) {
+  RunSpec s = coarse_spec();
+  s.diagnostics.cv_boxes.push_back({Vec3(-20, -0.85, -0.7), Vec3(0.2, 0.85, 0.7)});
+  s.diagnostics.cv_where = "test.toml:3";
+  io::Output out(temp_dir("bad_cv"));
+  io::Progress progress(false);
+  EXPECT_THROW(run_coupled(s, out, progress), InputError);
+}
+
+}  // namespace
+}  // namespace flapsim::coupling
