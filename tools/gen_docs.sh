@@ -1,8 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates the assembled documents from their parts:
-#   docs/scenarios.md    every scenario kind's keys (from `flapsim describe KIND`)
-#   docs/VALIDATION.md   docs/validation/*.md (measured numbers per module)
-#   docs/PERFORMANCE.md  docs/performance/*.md (benchmark figures per module)
+# Regenerates docs/scenarios.md, every scenario kind's keys, from `flapsim describe KIND`
+# (the help strings of the schemas are its one source).
 # Usage: tools/gen_docs.sh [path/to/flapsim]   (default build/release/flapsim)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,21 +27,10 @@ exe=${1:-build/release/flapsim}
   done
 } > docs/scenarios.md
 
-assemble() {  # title intro dir out
-  local title=$1 intro=$2 dir=$3 out=$4
-  {
-    echo "# $title"
-    echo
-    echo "$intro"
-    echo
-    for f in "$dir"/*.md; do
-      [ -e "$f" ] || continue
-      echo "<!-- from $f -->"
-      sed 's/^#/##/' "$f"
-      echo
-    done
-  } > "$out"
-}
-assemble "Validation" "Measured numbers of every validation case against its reference (analytic or published), with the tolerance and why. Assembled by \`tools/gen_docs.sh\` from \`docs/validation/*.md\`; reproduce any case with \`build/release/flapsim validate CASE\`." docs/validation docs/VALIDATION.md
-assemble "Performance" "Benchmark figures measured on this machine class (2 cores, 24 GiB, Debian 12, g++ 12, FFTW 3.3.10), as ratios against a baseline measured in the same run where possible. Assembled by \`tools/gen_docs.sh\` from \`docs/performance/*.md\`; reproduce with \`make bench\`." docs/performance docs/PERFORMANCE.md
-echo "gen_docs: wrote docs/scenarios.md, docs/VALIDATION.md, docs/PERFORMANCE.md"
+echo "gen_docs: wrote docs/scenarios.md"
+
+# The docs describe the software as it is: words about how it was written belong in git log.
+if grep -rniE 'session [0-9]|\blead\b|helper|issue [0-9]|work period' docs README.md; then
+  echo "gen_docs: the lines above tell how the software was written (history belongs in git log)" >&2
+  exit 1
+fi
