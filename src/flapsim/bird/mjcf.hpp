@@ -1,4 +1,4 @@
-// bird: MuJoCo MJCF export of the rigid skeleton (issue 3; `flapsim export-mjcf`).
+// bird: MuJoCo MJCF export of the rigid skeleton (`flapsim export-mjcf`).
 //
 // Writes the massive bodies of a multibody Model (the bird's body and bones, with masses,
 // centres of mass, inertias about the CoM and joints) as MJCF XML; massless subtrees (the

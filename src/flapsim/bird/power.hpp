@@ -11,7 +11,8 @@
 // moving that rest angle. The wrist's pronation is what twists the forearm, so its power here
 // includes it: P_wY += τ_s1 · g · q̇_wY, τ_s1 = −K (q_s1 − g q_wY) the spring torque on the
 // feather, g = s1_rest_twist_gain. With it, P̄ equals the feathers' mean dissipation when the
-// body is fixed (docs/validation/bird.md); without it the balance misses ~0.15 %.
+// body is fixed (test BirdPower.MeanJointPowerEqualsFeatherDissipation); without it the
+// balance misses ~0.15 %.
 #pragma once
 
 #include <array>

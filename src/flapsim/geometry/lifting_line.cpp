@@ -68,7 +68,7 @@ void check_distribution(const std::vector<double>& u) {
 // Sections and residuals for the unknowns d (size N-1); see the header for the definitions.
 struct Sections {
   std::vector<double> a, b;
-  std::vector<Vec3> lead, trail, pos;
+  std::vector<Vec3> leading, trailing, pos;
   VecX r;
 };
 
@@ -77,8 +77,8 @@ void evaluate(const WingContour& c, const std::vector<double>& u, double beta, c
   const std::size_t n = u.size();
   s.a.resize(n);
   s.b.resize(n);
-  s.lead.resize(n);
-  s.trail.resize(n);
+  s.leading.resize(n);
+  s.trailing.resize(n);
   s.pos.resize(n);
   const double m0 = 0.5 * std::abs(d[0]);
   for (std::size_t k = 0; k < n; ++k) {
@@ -89,16 +89,16 @@ void evaluate(const WingContour& c, const std::vector<double>& u, double beta, c
     } else {
       s.a[k] = s.b[k] = 1.0;
     }
-    s.lead[k] = point_at(c.leading_edge, s.a[k]);
-    s.trail[k] = point_at(c.trailing_edge, s.b[k]);
-    s.pos[k] = 0.75 * s.lead[k] + 0.25 * s.trail[k];
+    s.leading[k] = point_at(c.leading_edge, s.a[k]);
+    s.trailing[k] = point_at(c.trailing_edge, s.b[k]);
+    s.pos[k] = 0.75 * s.leading[k] + 0.25 * s.trailing[k];
   }
   std::vector<double> ell(n);
-  for (std::size_t k = 0; k < n; ++k) ell[k] = beta * (s.trail[k] - s.lead[k]).norm();
+  for (std::size_t k = 0; k < n; ++k) ell[k] = beta * (s.trailing[k] - s.leading[k]).norm();
   const std::vector<Vec3> t = line_tangents(s.pos, ell);
   s.r.resize(static_cast<Eigen::Index>(n - 1));
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    const Vec3 ch = s.trail[k] - s.lead[k];
+    const Vec3 ch = s.trailing[k] - s.leading[k];
     const double len = ch.norm();
     s.r[static_cast<Eigen::Index>(k)] = len > 0.0 ? ch.dot(t[k]) / len : 0.0;
   }
@@ -109,20 +109,20 @@ LiftingLine assemble(const Sections& s, const std::vector<double>& u, double bet
   const double hand = side == WingSide::kRight ? 1.0 : -1.0;
   const std::size_t n = u.size();
   std::vector<double> ell(n);
-  for (std::size_t k = 0; k < n; ++k) ell[k] = beta * (s.trail[k] - s.lead[k]).norm();
+  for (std::size_t k = 0; k < n; ++k) ell[k] = beta * (s.trailing[k] - s.leading[k]).norm();
   const std::vector<Vec3> t = line_tangents(s.pos, ell);
   LiftingLine line;
   line.points.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     LinePoint& p = line.points[k];
     p.position = s.pos[k];
-    p.leading = s.lead[k];
-    p.trailing = s.trail[k];
+    p.leading = s.leading[k];
+    p.trailing = s.trailing[k];
     p.a = s.a[k];
     p.b = s.b[k];
     p.u = u[k];
     p.line_dir = t[k];
-    const Vec3 ch = s.trail[k] - s.lead[k];
+    const Vec3 ch = s.trailing[k] - s.leading[k];
     if (k + 1 < n) {
       p.chord = ch.norm();
       p.chord_dir = ch / p.chord;
@@ -226,13 +226,13 @@ LiftingLine first_guess_line(const WingContour& contour, const std::vector<doubl
   const std::size_t n = distribution.size();
   Sections s;
   s.a = s.b = distribution;
-  s.lead.resize(n);
-  s.trail.resize(n);
+  s.leading.resize(n);
+  s.trailing.resize(n);
   s.pos.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    s.lead[k] = point_at(contour.leading_edge, s.a[k]);
-    s.trail[k] = point_at(contour.trailing_edge, s.b[k]);
-    s.pos[k] = 0.75 * s.lead[k] + 0.25 * s.trail[k];
+    s.leading[k] = point_at(contour.leading_edge, s.a[k]);
+    s.trailing[k] = point_at(contour.trailing_edge, s.b[k]);
+    s.pos[k] = 0.75 * s.leading[k] + 0.25 * s.trailing[k];
   }
   return assemble(s, distribution, baseline, {}, WingSide::kRight);
 }

@@ -38,11 +38,11 @@ std::vector<PointMotion> finite_difference_motion(const LiftingLine& previous,
 ///   v_k = 3/4 (L_k - L_prev(a_k)) / dt + 1/4 (T_k - T_prev(b_k)) / dt,
 /// L_prev, T_prev the previous contour's leading and trailing edges (the quarter point is
 /// L + (T - L)/4, so this is the velocity of the contour's points under the quarter point).
-/// Why (docs/coupling.md): the line point also slides along the wing from step to step (its
-/// sections are re-found every step), and finite_difference_motion counts that slide as a
-/// velocity through the air: at the root closure, and when the extraction changes its tangent
-/// baseline (lines of two baselines differ by up to 1 cm: a jump of 1 cm / dt, which blew up a
-/// fine run). The contour is built from the skeleton alone, so its motion has no such jumps;
+/// Why (docs/geometry.md "Point velocities"): the line point also slides along the wing from step
+/// to step (its sections are re-found every step), and finite_difference_motion counts that slide
+/// as a velocity through the air: at the root closure, and when the extraction changes its tangent
+/// baseline (lines of two baselines differ by up to 1 cm: a jump of 1 cm / dt, enough to blow
+/// up a fine run). The contour is built from the skeleton alone, so its motion has no such jumps;
 /// for a rigid motion of the wing both give its velocity to O(dt).
 /// angular_velocity: that of the chord direction only, (c_prev x c) / dt.
 std::vector<PointMotion> contour_motion(const WingContour& previous, const LiftingLine& current,

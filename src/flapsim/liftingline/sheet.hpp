@@ -1,5 +1,5 @@
-// The vortex sheet a lifting line sheds during one step (paper appendix B; DESIGN.md "The
-// lifting line in the particle flow"), as straight vortex-filament elements.
+// The vortex sheet a lifting line sheds during one step (paper appendix B; docs/liftingline.md
+// "Shedding"), as straight vortex-filament elements.
 //
 // Discrete bound line: "front panels" uniform in the arc fraction eta over the whole line,
 // ceil(length / spacing) of them, whatever the points are (so a line of unchanged length keeps
@@ -11,7 +11,7 @@
 // quadratic in theta and its error is O(D^3) (D the largest point interval in theta). Hence a
 // steady line re-distributed between steps changes its panel values only by that small
 // difference of two accurate interpolants, which is all it sheds as spurious spanwise vorticity
-// (docs/validation/liftingline.md, `ll-remap-vpm`). A panel may span several points: its
+// (validation case `ll-remap-vpm`, docs/VALIDATION.md). A panel may span several points: its
 // circulation is affine in up to (points spanned + 3) point circulations.
 //
 // The sheet spans the area the line swept through the fluid during the step: from the back

@@ -1,8 +1,8 @@
-// One step of the immersed lifting lines (paper section 2.2; DESIGN.md "The lifting line in
-// the particle flow"): circulation by Kutta-Joukowski with the polar, forces, and the bound and
-// shed vorticity handed to the flow solver as particles. Several lines share one flow.
+// One step of the immersed lifting lines (paper section 2.2; docs/liftingline.md): circulation by
+// Kutta-Joukowski with the polar, forces, and the bound and shed vorticity handed to the flow
+// solver as particles. Several lines share one flow.
 //
-// Per step (the caller owns the flow solver; see cases/liftingline_cases.cpp):
+// Per step (the caller owns the flow solver; docs/liftingline.md "Using it"):
 //   1. set line.geometry of every line (points may differ from the last step in every way);
 //   2. sample the flow at every point: free stream + FREE (wake) vorticity only, not the
 //      bound vorticity of the lines (u_flow, m/s, frame D);

@@ -1,5 +1,5 @@
 // multibody: the constant description of a tree of rigid bodies in relative joint coordinates
-// (paper section 2.1, the ROBOTRAN way; DESIGN.md "multibody"). Knows no fluid and no bird.
+// (paper section 2.1, the ROBOTRAN way; docs/multibody.md). Knows no fluid and no bird.
 //
 // The tree is a list of frames in topological order (a parent precedes its children). Each frame
 // hangs on its parent through ONE elementary joint: rotation about, or translation along, the

@@ -16,7 +16,7 @@
 // their edge values, with no post-stall drag rise. It is not a stall model: it is the reading
 // "the method assumes attached flow" (paper section 2.2) pushed to its end, a bound that shows
 // how much of a result comes from what the extension assumes beyond the data
-// (docs/coupling.md).
+// (docs/polar.md).
 #pragma once
 
 #include <string>

@@ -9,7 +9,7 @@
 // a = 4 as commonly used with it, e.g. Hansen, Aerodynamics of Wind Turbines). When f = f_st
 // (steady flow) (S2) is the static polar exactly; C_D and C_M are taken static.
 //
-// Why the lifting line needs it (docs/coupling.md): past C_L,max the static dC_L/dalpha < 0 and
+// Why the lifting line needs it (docs/polar.md): past C_L,max the static dC_L/dalpha < 0 and
 // a point's own downwash feeds back positively (loop gain ~ c |dC_L/dalpha| / (pi delta), 6-14
 // for the ibis), so the discrete circulation equations have several solutions: a section can be
 // attached or stalled with its neighbours unchanged, and which root a step finds depends on the

@@ -7,7 +7,7 @@
 // table ends). It returns every tabulated value, never leaves the range of the two node values
 // of an interval (no overshoot at the AS6092 jump near -3 deg), and is C1: the lifting line's
 // Newton solve needs a continuous dC_L/dalpha (a piecewise-linear table has a jump of the slope
-// at every node, where Newton cycles between pieces; docs/coupling.md). A missing alpha is just
+// at every node, where Newton cycles between pieces; docs/polar.md). A missing alpha is just
 // a wider interval; the table is used as is, never replaced by a fitted slope. The zero end
 // slopes make the join to the extension C1 too (its blend starts with zero slope).
 // Between the two tables that bracket Re, linear in ln(Re) (section

@@ -11,7 +11,7 @@
 namespace flapsim::vpm {
 
 /// Regularisation of the under-resolved (high Reynolds number) flow; see
-/// docs/validation/vpm.md ("high-re-ring") for what it costs.
+/// docs/vpm.md and the `high-re-ring` case (docs/VALIDATION.md) for what it costs.
 enum class Regularisation {
   None,    ///< plain remeshed particle-mesh method (M4' remeshing is its only dissipation)
   Filter,  ///< every filter_interval steps, omega <- F omega on the grid, F the tensor product

@@ -20,7 +20,7 @@
 // unless it is set again. Sampling (Include):
 //   WakeOnly: u_inf + velocity of the free (particle) vorticity only -- what a lifting line
 //             needs, since sampling its own smoothed bound vorticity adds a spurious
-//             self-induction (DESIGN.md "The lifting line in the particle flow"); the line then
+//             self-induction (docs/liftingline.md "Circulation"); the line then
 //             adds the other segments' induction itself;
 //   All:      u_inf + wake + bound vorticity (what the flow sees).
 // Cost: the wake velocity of the current state is computed at the end of each step (and after

@@ -1,5 +1,5 @@
 // Closed-form vortex flows used as initial conditions and references by the validation cases
-// (tests/vpm, src/flapsim/cases/vpm_cases.cpp). Positions in frame D (m), SI units.
+// (tests/vpm and the VPM validation cases). Positions in frame D (m), SI units.
 #pragma once
 
 #include <vector>
