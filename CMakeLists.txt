@@ -86,6 +86,9 @@ foreach(m IN LISTS test_dirs)
   endif()
 endforeach()
 
+# Studies: programs behind numbers and figures of the docs, built but not run by ctest.
+add_subdirectory(studies)
+
 if(FLAPSIM_BUILD_BENCH AND NOT FLAPSIM_ONLY)
   add_subdirectory(bench)
 endif()

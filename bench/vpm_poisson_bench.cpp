@@ -3,19 +3,20 @@
 // the VPM step uses), the 3-component stream function and the scalar solve. Counters: ns per
 // grid point, process CPU time per solve (all threads), peak resident memory of the process
 // (getrusage), and the relative L2/max velocity errors on the compact C-infinity bump of
-// poisson_reference.hpp (the accuracy of that run).
+// validation/poisson_fields.hpp (the accuracy of that run).
 //
 //   ./vpm_poisson_bench --benchmark_filter=Velocity   (docs/performance/vpm_poisson.md)
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include "flapsim/validation/poisson_fields.hpp"
 #include "flapsim/vpm/poisson.hpp"
-#include "flapsim/vpm/poisson_reference.hpp"
 
 namespace {
 
 using namespace flapsim;
 using namespace flapsim::vpm;
+using namespace flapsim::validation;
 
 double process_cpu_s() {  // user + system time of all threads of the process
   rusage ru{};

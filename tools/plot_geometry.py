@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Draw synthetic wing contours and lifting lines (the analogue of the paper's figure 4).
 
-Reads the CSV written by build/<dir>/tests/geometry/geometry_figure_csv (columns pose, kind,
+Reads the CSV written by build/<dir>/studies/geometry_figure_csv (columns pose, kind,
 index, x, y, z in m, frame I: X forward, Y right, Z down) and draws, for each pose, a top view
 (Y across, X up = forward) of the bones and feathers (blue), leading and trailing edges (green),
 the first-guess quarter-chord line (grey, dashed), the extracted lifting line (red) and some of

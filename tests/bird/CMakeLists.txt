@@ -1,6 +1,10 @@
 flapsim_test(bird_tests
   SOURCES gait_test.cpp anatomy_test.cpp bird_test.cpp power_test.cpp mjcf_test.cpp
   LIBS flapsim::bird)
+# The verification runs of the bird's validation cases (src/flapsim/validation/bird_checks.hpp).
+if(TARGET flapsim::validation)
+  flapsim_test(bird_checks_tests SOURCES checks_test.cpp LIBS flapsim::bird flapsim::validation)
+endif()
 
 # Optional cross-check against MuJoCo (Debian: libmujoco-dev): load our MJCF and compare the
 # mass matrix. Built only when the library is installed.

@@ -1,5 +1,5 @@
-// The bird's tree: masses, geometry, mirror symmetry, feather couplings, momentum
-// conservation, feather spreading, power balance.
+// The bird's tree: masses, geometry, mirror symmetry, feather couplings, the joint power
+// (momentum conservation, feather spreading and the power balance: checks_test.cpp).
 #include "flapsim/bird/bird.hpp"
 
 #include <cmath>
@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include "flapsim/bird/checks.hpp"
 #include "flapsim/bird/power.hpp"
 #include "flapsim/multibody/dynamics.hpp"
 #include "flapsim/multibody/energy.hpp"
@@ -120,35 +119,6 @@ TEST(Bird, S1CamberRestIsHalfThePronation) {
               1e-15);
 }
 
-// Acceptance: free-floating bird, no gravity, no damping on the skeleton, wings on the gait:
-// linear momentum stays zero and angular momentum is conserved, 1e-9 relative over 2 periods.
-// The momenta are invariants of the exact dynamics; RK4 keeps them to O(dt⁴): with 2000 steps
-// per period (ω dt = 0.0126) the drift is ~1e-11 relative, so 1e-9 is the claim with margin.
-TEST(BirdMomentum, ConservedByRigidSkeleton) {
-  const fb::MomentumReport r = fb::momentum_check(fb::AnatomySpec::ibis(), fig6(), false, 2, 2000);
-  EXPECT_LT(r.rel_linear(), 1e-9);
-  EXPECT_LT(r.rel_angular(), 1e-9);
-  EXPECT_GT(r.body_travel, 1e-3);  // the body does recoil: the test is not vacuous
-}
-
-TEST(BirdMomentum, ConservedWithFeathersAndTendons) {
-  const fb::MomentumReport r = fb::momentum_check(fb::AnatomySpec::ibis(), fig6(), true, 2, 2000);
-  EXPECT_LT(r.rel_linear(), 1e-9);
-  EXPECT_LT(r.rel_angular(), 1e-9);
-}
-
-// Acceptance: over a gait period the feather tips keep their order along the trailing edge
-// (each tip lies beyond its inner neighbour's in the direction of their roots), neighbouring
-// shafts never cross (positive distance in the wing plane) and p3 stays aligned with the hand.
-TEST(BirdFeathers, SpreadInOrderAndP3AlignedOverAPeriod) {
-  const fb::SpreadReport r = fb::feather_spread_check(fb::AnatomySpec::ibis(), fig6(), 2, 1000);
-  for (int k = 0; k + 1 < fb::kFeathers; ++k)
-    EXPECT_GT(r.min_tip_order[k], 0.0) << fb::feather_name(k) << "-" << fb::feather_name(k + 1);
-  EXPECT_GT(r.min_shaft_distance, 0.0);
-  EXPECT_LT(r.max_p3_misalignment, 1e-12);  // rigid: round-off only
-  EXPECT_LT(r.settle_rate, 1e-9);
-}
-
 // Energy balance with the body fixed and no gravity: the joint power is the rate of change of
 // the kinetic energy, P = Σ τ q̇ = dT/dt (rigid skeleton, no feathers).
 TEST(BirdPower, JointPowerIsRateOfKineticEnergy) {
@@ -175,24 +145,4 @@ TEST(BirdPower, JointPowerIsRateOfKineticEnergy) {
     // Central difference error h²/6 |T'''| ~ 1e-12 · (ω³ T ~ 1e4) : 1e-8 W; scale |P| ~ 1 W.
     EXPECT_NEAR(P0, (Tp - Tm) / (2 * h), 1e-6) << t;
   }
-}
-
-// Energy balance over a period with the feathers (body fixed, no gravity): the mean joint power
-// (eq. 7) equals the mean power dissipated by the feather dampers. Measured relative error
-// 4e-7 at 400 steps per period, 2e-9 at 1600 (RK4 + trapezoidal averaging, O(dt⁴) here since
-// the integrand is periodic); 800 steps and 1e-6 relative leave a margin of ~40.
-TEST(BirdPower, MeanJointPowerEqualsFeatherDissipation) {
-  const fb::PowerBalanceReport r = fb::power_balance_check(fb::AnatomySpec::ibis(), fig6(), 2, 800);
-  EXPECT_GT(r.P_diss_mean, 1.0);  // the dampers do work: the check is not vacuous
-  EXPECT_LT(r.rel_error(), 1e-6) << r.P_mean << " vs " << r.P_diss_mean;
-}
-
-// The momentum drift is RK4's discretisation error: halving dt divides it by ~16 (measured
-// 1.42e-9, 8.9e-11, 5.5e-12 at 250, 500, 1000 steps per period: order 4.00, 4.00).
-TEST(BirdMomentum, DriftConvergesAtFourthOrder) {
-  const auto a = fb::AnatomySpec::ibis();
-  const fb::MomentumReport c = fb::momentum_check(a, fig6(), false, 2, 250);
-  const fb::MomentumReport f = fb::momentum_check(a, fig6(), false, 2, 500);
-  EXPECT_GE(std::log2(c.rel_linear() / f.rel_linear()), 4.0 - 0.3);
-  EXPECT_GE(std::log2(c.rel_angular() / f.rel_angular()), 4.0 - 0.3);
 }

@@ -1,9 +1,13 @@
 flapsim_test(multibody_tests
   SOURCES model_test.cpp kinematics_test.cpp dynamics_test.cpp massless_test.cpp
           conservation_test.cpp analytic_test.cpp conditioning_test.cpp
-          checks_test.cpp
   LIBS flapsim::multibody
   TIMEOUT 300)
+# The experiments of the multibody validation cases (src/flapsim/validation/multibody_checks.hpp).
+if(TARGET flapsim::validation)
+  flapsim_test(multibody_checks_tests SOURCES checks_test.cpp
+    LIBS flapsim::multibody flapsim::validation)
+endif()
 
 # Optional cross-check against MuJoCo (Debian: libmujoco-dev).
 find_path(FLAPSIM_MUJOCO_INCLUDE mujoco/mujoco.h)

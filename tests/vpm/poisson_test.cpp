@@ -2,8 +2,8 @@
 //  - on small grids it equals the direct summation of the regularised Green's function (and of
 //    its gradient for the velocity) to round-off, for unbounded, mixed and periodic axes: this
 //    checks the domain doubling, the folded Green's spectra, the skipped FFT lines and the signs;
-//  - on the closed-form fields of poisson_reference.hpp it converges at the kernel's order
-//    (the issue's poisson-blob and poisson-column acceptance);
+//  - on the closed-form fields of validation/poisson_fields.hpp it converges at the order the
+//    cases poisson-blob and poisson-column require (validation/poisson_convergence.hpp);
 //  - it is deterministic.
 #include "flapsim/vpm/poisson.hpp"
 
@@ -12,11 +12,13 @@
 #include <cmath>
 #include <random>
 
+#include "flapsim/validation/poisson_convergence.hpp"
 #include "flapsim/vpm/green.hpp"
-#include "flapsim/vpm/poisson_study.hpp"
 
 namespace flapsim::vpm {
 namespace {
+
+using namespace flapsim::validation;
 
 // Direct evaluation of psi = G * omega (ncomp = 1: phi = -G * f) and u = grad G x omega on a
 // small grid: sum over sources and over the Fourier modes of the periodic axes (symmetric set,
@@ -200,44 +202,35 @@ TEST(PoissonSolver, RejectsMisSizedFields) {
   EXPECT_THROW(s.velocity(w, u), std::invalid_argument);
 }
 
-// Acceptance (issue 4, poisson-blob): the fully unbounded solve of the compact C-infinity bump
-// converges at the kernel's order between N = 64 and 128 (L2 of the velocity and of psi). The
-// thresholds are the issue's (1.9, 3.8, 5.5; 7.0 for the 8th-order kernel, whose asymptotic
-// range needs finer grids). Measured: docs/validation/vpm_poisson.md.
+// Acceptance (poisson-blob): the fully unbounded solve of the compact C-infinity bump converges
+// at the kernel's order between N = 64 and 128 (L2 of the velocity and of psi), as the case
+// requires (validation::required_order). Measured: docs/validation/vpm_poisson.md.
 TEST(PoissonSolver, BlobConvergesAtTheKernelOrder) {
-  const std::pair<GreenKernel, double> cases[] = {{GreenKernel::Hej2, 1.9},
-                                                  {GreenKernel::Hej4, 3.8},
-                                                  {GreenKernel::Hej6, 5.5},
-                                                  {GreenKernel::Hej8, 7.0}};
   const auto studies = convergence_studies(
       StudyField::BumpBlob,
       {GreenKernel::Hej2, GreenKernel::Hej4, GreenKernel::Hej6, GreenKernel::Hej8}, {32, 64, 128});
-  for (std::size_t i = 0; i < studies.size(); ++i) {
-    const auto& [kernel, min_order] = cases[i];
-    const Study& s = studies[i];
+  for (const Study& s : studies) {
+    const GreenKernel kernel = s.kernel;
     for (const auto& p : s.points)
       std::printf("%s n %d: u max %.3e l2 %.3e, psi l2 %.3e\n", to_string(kernel), p.n, p.u.max_rel,
                   p.u.l2_rel, p.psi.l2_rel);
-    EXPECT_GE(s.order_u_l2, min_order) << to_string(kernel);
-    EXPECT_GE(s.order_psi_l2, min_order) << to_string(kernel);
+    EXPECT_GE(s.order_u_l2, required_order(kernel)) << to_string(kernel);
+    EXPECT_GE(s.order_psi_l2, required_order(kernel)) << to_string(kernel);
     EXPECT_LT(s.points[2].u.l2_rel, s.points[1].u.l2_rel);
     EXPECT_LT(s.points[1].u.l2_rel, s.points[0].u.l2_rel);
   }
 }
 
 // Acceptance (poisson-column): a straight column with a compact C-infinity core, unbounded in
-// x, y and periodic in z, against its closed-form velocity; same thresholds.
+// x, y and periodic in z, against its closed-form velocity; same required orders.
 TEST(PoissonSolver, PeriodicColumnConvergesAtTheKernelOrder) {
-  const std::pair<GreenKernel, double> cases[] = {
-      {GreenKernel::Hej2, 1.9}, {GreenKernel::Hej4, 3.8}, {GreenKernel::Hej6, 5.5}};
   const auto studies = convergence_studies(
       StudyField::Column, {GreenKernel::Hej2, GreenKernel::Hej4, GreenKernel::Hej6}, {32, 64, 128});
-  for (std::size_t i = 0; i < studies.size(); ++i) {
-    const auto& [kernel, min_order] = cases[i];
-    const Study& s = studies[i];
+  for (const Study& s : studies) {
+    const GreenKernel kernel = s.kernel;
     for (const auto& p : s.points)
       std::printf("%s n %d: u max %.3e l2 %.3e\n", to_string(kernel), p.n, p.u.max_rel, p.u.l2_rel);
-    EXPECT_GE(s.order_u_l2, min_order) << to_string(kernel);
+    EXPECT_GE(s.order_u_l2, required_order(kernel)) << to_string(kernel);
   }
 }
 

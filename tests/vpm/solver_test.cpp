@@ -7,11 +7,12 @@
 #include <limits>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/validation/vortex_flows.hpp"
 #include "flapsim/vpm/solver.hpp"
-#include "flapsim/vpm/vortex_flows.hpp"
 
 using namespace flapsim;
 using namespace flapsim::vpm;
+using namespace flapsim::validation;
 
 namespace {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "flapsim/validation/vortex_flows.hpp"
 #include "flapsim/vpm/solver.hpp"
-#include "flapsim/vpm/vortex_flows.hpp"
 #include "flapsim/wake/control_volume.hpp"
 
 using flapsim::Vec3;
@@ -31,13 +31,13 @@ TEST(ControlVolume, RingImpulseIsTheClosedForm) {
   g.h = 0.04;
   g.n = {60, 60, 40};
   g.origin = Vec3(-1.18, -1.18, -0.78);
-  fv::RingSpec ring;
+  flapsim::validation::RingSpec ring;
   ring.center = Vec3(0.0, 0.0, 0.0);
   ring.axis = Vec3::UnitZ();
   ring.R = 0.7;
   ring.a = 0.12;
   ring.gamma = 1.3;
-  const fv::VectorField w = fv::gaussian_ring(g, ring);
+  const fv::VectorField w = flapsim::validation::gaussian_ring(g, ring);
   fw::Box box{Vec3(-1.12, -1.12, -0.72), Vec3(1.12, 1.12, 0.72)};
   const fw::ImpulseTerms t = fw::impulse_terms(g, box, Vec3::Zero(), w, fv::make_vector_field(g));
   const double ref = M_PI * ring.gamma * (ring.R * ring.R + 0.5 * ring.a * ring.a);
@@ -64,13 +64,13 @@ TEST(ControlVolume, FreeRingCrossingTheSurfaceFeelsNoForce) {
   o.grid.origin = Vec3(-1.8, -0.975, -0.975);
   o.u_inf = Vec3(1.0, 0, 0);
   fv::VpmSolver s(o);
-  fv::RingSpec ring;
+  flapsim::validation::RingSpec ring;
   ring.center = Vec3(-0.7, 0, 0);
   ring.axis = Vec3::UnitX();
   ring.R = 0.4;
   ring.a = 0.15;
   ring.gamma = 1.0;
-  s.add_vorticity_field(fv::gaussian_ring(s.grid(), ring));
+  s.add_vorticity_field(flapsim::validation::gaussian_ring(s.grid(), ring));
   const double rho = 1.2;
   fw::ControlVolumeForce cv(s.grid(), fw::Box{Vec3(-1.5, -0.75, -0.75), Vec3(0.0, 0.75, 0.75)},
                             Vec3(-0.7, 0, 0), rho);

@@ -2,7 +2,7 @@
 // (`ibis-gait`, also used for the pigeon embodiment) and the validation cases
 // `multibody-momentum` and `feathers-spread`. This file translates scenario Params (TOML units:
 // degrees, metres) into the bird module's plain spec structs (SI, radians) and runs the bird
-// library code (bird/checks.hpp for the validation cases).
+// library code (validation/bird_checks.hpp for the validation cases).
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -12,7 +12,6 @@
 #include <nlohmann/json.hpp>
 
 #include "flapsim/bird/bird.hpp"
-#include "flapsim/bird/checks.hpp"
 #include "flapsim/bird/mjcf.hpp"
 #include "flapsim/bird/power.hpp"
 #include "flapsim/core/error.hpp"
@@ -21,6 +20,7 @@
 #include "flapsim/multibody/energy.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/scenario/kind.hpp"
+#include "flapsim/validation/bird_checks.hpp"
 
 namespace flapsim::cases {
 
@@ -366,9 +366,9 @@ FLAPSIM_REGISTER_KIND(multibody_momentum, [] {
                 "max relative drift of linear and angular momentum");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
     const int spp = static_cast<int>(p.integer("time.steps_per_period"));
-    const fb::MomentumReport r =
-        fb::momentum_check(anatomy_from(p), gait_from(p), p.boolean("feathers.enabled"),
-                           static_cast<int>(p.integer("time.periods")), ctx.quick ? spp / 2 : spp);
+    const validation::MomentumReport r = validation::momentum_check(
+        anatomy_from(p), gait_from(p), p.boolean("feathers.enabled"),
+        static_cast<int>(p.integer("time.periods")), ctx.quick ? spp / 2 : spp);
     const double tol = p.real("check.tolerance");
     auto& mt = ctx.result.metrics;
     mt["linear_momentum_drift_rel"] = r.rel_linear();
@@ -399,7 +399,7 @@ FLAPSIM_REGISTER_KIND(feathers_spread, [] {
   k.schema.integer("time.periods", 2, {1, 100}, "flapping periods (the last one is checked)");
   k.schema.integer("time.steps_per_period", 1000, {20, 1000000}, "RK4 steps per period");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
-    const fb::SpreadReport r = fb::feather_spread_check(
+    const validation::SpreadReport r = validation::feather_spread_check(
         anatomy_from(p), gait_from(p), static_cast<int>(p.integer("time.periods")),
         static_cast<int>(p.integer("time.steps_per_period")));
     auto& mt = ctx.result.metrics;

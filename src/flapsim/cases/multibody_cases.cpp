@@ -1,9 +1,9 @@
-// Validation cases of the multibody engine (issue 3): `multibody-energy` (energy conservation
+// Validation cases of the multibody engine: `multibody-energy` (energy conservation
 // of a passive spring tree and the convergence order of its error with RK4),
 // `multibody-inverse` (inverse dynamics of a forward-dynamics trajectory returns the applied
 // torques; the mass matrix is symmetric positive definite and gives the kinetic energy) and
 // `multibody-analytic` (physical pendulum period, torque-free axisymmetric precession rate).
-// They run the library experiments of multibody/checks.hpp.
+// They run the experiments of validation/multibody_checks.hpp.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -11,14 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "flapsim/io/output.hpp"
-#include "flapsim/multibody/checks.hpp"
 #include "flapsim/multibody/samples.hpp"
 #include "flapsim/scenario/kind.hpp"
+#include "flapsim/validation/multibody_checks.hpp"
 
 namespace flapsim::cases {
 namespace {
 
 namespace mb = flapsim::multibody;
+namespace val = flapsim::validation;
 using scenario::Params;
 using scenario::Schema;
 
@@ -34,7 +35,7 @@ scenario::Kind energy_kind() {
   k.schema.real("time.duration", 2.0, Schema::positive(), "s", "integrated time");
   k.schema.real("time.dt", 0.01, Schema::positive(), "s", "coarsest RK4 step");
   k.schema.integer("time.levels", 3, {2, 8}, "number of step sizes (dt, dt/2, ...)");
-  k.schema.real("check.min_order", 3.7, Schema::positive(), "",
+  k.schema.real("check.min_order", val::kEnergyMinOrder, Schema::positive(), "",
                 "minimum measured order (RK4 is 4; 0.3 margin for pre-asymptotic steps)");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
     const mb::Model m = mb::samples::passive_tree();
@@ -44,7 +45,7 @@ scenario::Kind energy_kind() {
     for (int i = 0; i < 3; ++i) s0.q[i] = q0[i], s0.qd[i] = qd0[i];
     const int levels = static_cast<int>(p.integer("time.levels"));
     const auto r =
-        mb::checks::energy_convergence(m, s0, p.real("time.dt"), levels, p.real("time.duration"));
+        val::energy_convergence(m, s0, p.real("time.dt"), levels, p.real("time.duration"));
     auto& csv = ctx.out.timeseries({"t_s", "E_J", "E_error_J"});
     for (std::size_t i = 0; i < r.t.size(); ++i) csv.row({r.t[i], r.E[i], r.E[i] - r.E0});
     const double min_order = p.real("check.min_order");
@@ -55,9 +56,7 @@ scenario::Kind energy_kind() {
     mt["order"] = r.order;
     ctx.result.reference["order"] = 4;
     ctx.result.reference["min_order"] = min_order;
-    bool ok = !r.order.empty();
-    for (double o : r.order) ok = ok && o >= min_order;
-    ctx.result.passed = ok;
+    ctx.result.passed = val::passed(r, min_order);
     ctx.result.headline["energy_order"] = r.order.back();
   };
   return k;
@@ -76,16 +75,16 @@ scenario::Kind inverse_kind() {
   k.schema.real("time.dt", 1e-3, Schema::positive(), "s", "RK4 step");
   k.schema.integer("check.every", 20, {1, 1000000}, "inverse dynamics at every n-th state");
   k.schema.integer("check.random_states", 10, {1, 100000}, "random states for the mass matrix");
-  k.schema.real("check.torque_tolerance", 1e-9, Schema::positive(), "",
+  k.schema.real("check.torque_tolerance", val::kInverseTorqueTolerance, Schema::positive(), "",
                 "max relative torque error (exact algorithms: round-off only)");
-  k.schema.real("check.energy_tolerance", 1e-12, Schema::positive(), "",
+  k.schema.real("check.energy_tolerance", val::kInverseEnergyTolerance, Schema::positive(), "",
                 "max relative |½q̇ᵀMq̇ − T| / T");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
-    const auto r = mb::checks::inverse_check(
-        static_cast<unsigned>(p.integer("tree.seed")), static_cast<int>(p.integer("tree.frames")),
-        static_cast<int>(p.integer("time.steps")), p.real("time.dt"),
-        static_cast<int>(p.integer("check.every")),
-        static_cast<int>(p.integer("check.random_states")));
+    const auto r = val::inverse_check(static_cast<unsigned>(p.integer("tree.seed")),
+                                      static_cast<int>(p.integer("tree.frames")),
+                                      static_cast<int>(p.integer("time.steps")), p.real("time.dt"),
+                                      static_cast<int>(p.integer("check.every")),
+                                      static_cast<int>(p.integer("check.random_states")));
     const double tt = p.real("check.torque_tolerance"), te = p.real("check.energy_tolerance");
     auto& mt = ctx.result.metrics;
     mt["max_torque_error_rel"] = r.max_torque_error_rel;
@@ -97,8 +96,7 @@ scenario::Kind inverse_kind() {
     ctx.result.reference["torque_tolerance_rel"] = tt;
     ctx.result.reference["energy_tolerance_rel"] = te;
     ctx.result.reference["mass_matrix"] = "symmetric (1e-14) positive definite";
-    ctx.result.passed = r.max_torque_error_rel < tt && r.max_kinetic_error_rel < te &&
-                        r.max_asymmetry_rel < 1e-14 && r.min_eigenvalue_rel > 0.0;
+    ctx.result.passed = val::passed(r, tt, te);
     ctx.result.headline["max_torque_error_rel"] = r.max_torque_error_rel;
   };
   return k;
@@ -122,15 +120,16 @@ scenario::Kind analytic_kind() {
   k.schema.real("top.spin", 9.0, Schema::positive(), "rad/s", "axial spin");
   k.schema.real("top.dt", 1e-3, Schema::positive(), "s", "RK4 step");
   k.schema.real("top.duration", 2.0, Schema::positive(), "s", "integrated time");
-  k.schema.real("check.tolerance", 1e-6, Schema::positive(), "", "max relative error");
+  k.schema.real("check.tolerance", val::kAnalyticTolerance, Schema::positive(), "",
+                "max relative error");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
-    const auto pend = mb::checks::pendulum_period(
-        p.real("pendulum.mass"), p.real("pendulum.length"), p.real("pendulum.radius"),
-        p.real("pendulum.amplitude_deg") * kDegToRad, p.real("pendulum.gravity"),
-        p.real("pendulum.dt"));
-    const auto top = mb::checks::torque_free_precession(p.real("top.It"), p.real("top.Ia"),
-                                                        p.real("top.mass"), p.real("top.spin"),
-                                                        p.real("top.dt"), p.real("top.duration"));
+    const auto pend = val::pendulum_period(p.real("pendulum.mass"), p.real("pendulum.length"),
+                                           p.real("pendulum.radius"),
+                                           p.real("pendulum.amplitude_deg") * kDegToRad,
+                                           p.real("pendulum.gravity"), p.real("pendulum.dt"));
+    const auto top =
+        val::torque_free_precession(p.real("top.It"), p.real("top.Ia"), p.real("top.mass"),
+                                    p.real("top.spin"), p.real("top.dt"), p.real("top.duration"));
     const double tol = p.real("check.tolerance");
     auto& mt = ctx.result.metrics;
     mt["pendulum_period_s"] = pend.period;
@@ -143,8 +142,7 @@ scenario::Kind analytic_kind() {
     rf["precession_rate_rad_s"] = top.reference;
     rf["precession_formula"] = "|H_c| / I_t";
     rf["tolerance_rel"] = tol;
-    ctx.result.passed =
-        pend.period > 0.0 && std::abs(pend.rel_error) < tol && std::abs(top.rel_error) < tol;
+    ctx.result.passed = val::passed(pend, top, tol);
     ctx.result.headline["pendulum_period_s"] = pend.period;
     ctx.result.headline["precession_rate_rad_s"] = top.rate;
   };

@@ -1,6 +1,6 @@
-// Validation cases of the vortex particle-mesh solver (issue 4), run by `flapsim validate` and
-// `flapsim run`. Each calls the experiment of src/flapsim/vpm/validation.hpp (the same code as
-// tests/vpm) and compares its numbers with the reference:
+// Validation cases of the vortex particle-mesh solver, run by `flapsim validate` and `flapsim
+// run`. Each reads its keys into the case of the validation library and runs it there
+// (vortex_ring.hpp, diffusion.hpp, outflow.hpp, reprojection.hpp: the same runs as tests/vpm):
 //   vortex-ring   translation speed vs Saffman's Gaussian-core formula (3%), circulation and
 //                 impulse conserved (1%)
 //   diffusion     Lamb-Oseen column: peak vorticity and circulation profile (1%)
@@ -8,17 +8,19 @@
 //   reprojection  max|div omega| at round-off relative to max|omega|/h afterwards
 //   high-re-ring  Re = 2e5, air, h of centimetres, perturbed ring: bounded, energy never rising
 //                 by more than 0.5%
-// Every case writes timeseries.csv (one row per step: energy, enstrophy, impulse, ...) and,
-// every output.field_interval steps, fields/flow_*.vti (vorticity, |vorticity|, velocity with
-// the free stream, Q-criterion).
+// The time-stepping cases write timeseries.csv (one row per step: energy, enstrophy, impulse,
+// ...) and, every output.field_interval steps, fields/flow_*.vti on the grid nodes with the
+// vorticity (1/s), its magnitude, the velocity including the free stream (m/s) and the
+// Q-criterion (1/s^2) (validation/vpm_observer.hpp).
 #include <cmath>
-#include <memory>
 #include <string>
 
 #include "flapsim/io/output.hpp"
 #include "flapsim/scenario/kind.hpp"
-#include "flapsim/vpm/validation.hpp"
-#include "flapsim/vpm/vortex_flows.hpp"
+#include "flapsim/validation/diffusion.hpp"
+#include "flapsim/validation/outflow.hpp"
+#include "flapsim/validation/reprojection.hpp"
+#include "flapsim/validation/vortex_ring.hpp"
 
 namespace flapsim::cases {
 namespace {
@@ -26,6 +28,7 @@ namespace {
 using scenario::Params;
 using scenario::Schema;
 using namespace flapsim::vpm;
+using namespace flapsim::validation;
 
 void output_keys(Schema& s, long interval) {
   s.integer("output.field_interval", interval, {0, 1e9}, "steps between VTK field files (0: none)");
@@ -65,49 +68,9 @@ VpmOptions solver_options(const Params& p) {
   return o;
 }
 
-// Time series and VTK fields through ctx.out.
-StepObserver recorder(scenario::RunContext& ctx, long field_interval, long total_steps) {
-  auto* csv = &ctx.out.timeseries(
-      {"step", "t_s", "kinetic_energy_m5_s2", "enstrophy_m3_s2", "impulse_x_m4_s", "impulse_y_m4_s",
-       "impulse_z_m4_s", "total_vorticity_m3_s", "max_vorticity_1_s", "max_div_vorticity_1_ms",
-       "particles", "lcfl", "dropped_abs_m3_s", "cfl_violations"});
-  ctx.progress.start("vpm", total_steps);
-  return [csv, &ctx, field_interval](VpmSolver& s, const Diagnostics& d) {
-    csv->row({double(d.step), d.t, d.kinetic_energy, d.enstrophy, d.linear_impulse[0],
-              d.linear_impulse[1], d.linear_impulse[2], d.total_vorticity.norm(), d.max_vorticity,
-              d.max_div_vorticity, double(d.particles), d.lcfl, d.dropped_abs,
-              double(d.cfl_violations)});
-    ctx.progress.update(d.step, d.t);
-    if (field_interval <= 0 || d.step % field_interval != 0) return;
-    const Grid& g = s.grid();
-    io::ImageData img;
-    for (int a = 0; a < 3; ++a) {
-      img.origin[a] = g.origin[a];
-      img.spacing[a] = g.h;
-      img.points[a] = g.n[a];
-    }
-    const std::size_t N = g.size();
-    io::DataArray w{"vorticity", 3, std::vector<double>(3 * N)},
-        wm{"vorticity_magnitude", 1, std::vector<double>(N)},
-        u{"velocity", 3, std::vector<double>(3 * N)}, q{"q_criterion", 1, {}};
-    const VectorField& om = s.vorticity();
-    const VectorField& uw = s.wake_velocity();
-    const Vec3 uinf = s.options().u_inf;
-    for (std::size_t i = 0; i < N; ++i) {
-      double m2 = 0;
-      for (int c = 0; c < 3; ++c) {
-        w.values[3 * i + c] = om.c[c][i];
-        u.values[3 * i + c] = uw.c[c][i] + uinf[c];
-        m2 += om.c[c][i] * om.c[c][i];
-      }
-      wm.values[i] = std::sqrt(m2);
-    }
-    ScalarField qf;
-    s.q_criterion(qf);
-    q.values = qf.v;
-    img.point_data = {w, wm, u, q};
-    ctx.out.field("flow", d.step, d.t, img);
-  };
+// Time series, progress and VTK fields of a run through ctx (validation/vpm_observer.hpp).
+StepObserver recorder(scenario::RunContext& ctx, const Params& p, long total_steps) {
+  return vpm_recorder(ctx.out, ctx.progress, p.integer("output.field_interval"), total_steps);
 }
 
 scenario::Kind vortex_ring_kind() {
@@ -125,9 +88,10 @@ scenario::Kind vortex_ring_kind() {
   k.schema.real("time.dt", 0.08, Schema::positive(), "s", "time step");
   k.schema.real("time.travel", 1.1, Schema::positive(), "", "distance travelled, in ring radii");
   k.schema.boolean("frame.moving", true, "domain frame moves with the ring (u_inf = -U_Saffman)");
-  k.schema.real("check.speed_tolerance", 0.03, Schema::positive(), "", "max |U/U_Saffman - 1|");
-  k.schema.real("check.conservation_tolerance", 0.01, Schema::positive(), "",
-                "max relative change of Gamma and I");
+  k.schema.real("check.speed_tolerance", RingCase{}.speed_tolerance, Schema::positive(), "",
+                "max |U/U_Saffman - 1|");
+  k.schema.real("check.conservation_tolerance", RingCase{}.conservation_tolerance,
+                Schema::positive(), "", "max relative change of Gamma and I");
   solver_keys(k.schema, "none");
   output_keys(k.schema, 0);
   k.run = [](const Params& p, scenario::RunContext& ctx) {
@@ -141,12 +105,10 @@ scenario::Kind vortex_ring_kind() {
     c.travel = p.real("time.travel");
     c.moving_frame = p.boolean("frame.moving");
     c.base = solver_options(p);
-    const long steps =
-        std::lround(c.travel * c.R / saffman_gaussian_speed(c.gamma, c.R, c.a) / c.dt);
-    const RingResult r =
-        run_vortex_ring(c, recorder(ctx, p.integer("output.field_interval"), steps));
+    c.speed_tolerance = p.real("check.speed_tolerance");
+    c.conservation_tolerance = p.real("check.conservation_tolerance");
+    const RingResult r = run_vortex_ring(c, recorder(ctx, p, c.steps()));
     ctx.progress.finish();
-    const double st = p.real("check.speed_tolerance"), ct = p.real("check.conservation_tolerance");
     auto& m = ctx.result.metrics;
     m["speed_measured"] = r.speed_measured;
     m["speed_reference"] = r.speed_reference;
@@ -159,10 +121,9 @@ scenario::Kind vortex_ring_kind() {
     m["max_lcfl"] = r.max_lcfl;
     ctx.result.reference["speed_reference"] =
         "Saffman (1970): U = Gamma/(4 pi R) (ln(8R/a) - 0.557966), Gaussian core exp(-s^2/a^2)";
-    ctx.result.reference["speed_tolerance"] = st;
-    ctx.result.reference["conservation_tolerance"] = ct;
-    ctx.result.passed =
-        std::fabs(r.rel_error) < st && r.circulation_rel_change < ct && r.impulse_rel_change < ct;
+    ctx.result.reference["speed_tolerance"] = c.speed_tolerance;
+    ctx.result.reference["conservation_tolerance"] = c.conservation_tolerance;
+    ctx.result.passed = r.passed;
     ctx.result.headline["rel_error"] = r.rel_error;
   };
   return k;
@@ -181,7 +142,8 @@ scenario::Kind diffusion_kind() {
   k.schema.real("flow.viscosity", 0.01, Schema::positive(), "m2/s", "kinematic viscosity");
   k.schema.real("time.end", 1.0, Schema::positive(), "s", "duration");
   k.schema.real("time.dt", 0.02, Schema::positive(), "s", "time step");
-  k.schema.real("check.tolerance", 0.01, Schema::positive(), "", "max relative error");
+  k.schema.real("check.tolerance", DiffusionCase{}.tolerance, Schema::positive(), "",
+                "max relative error");
   solver_keys(k.schema, "none");
   output_keys(k.schema, 0);
   k.run = [](const Params& p, scenario::RunContext& ctx) {
@@ -195,10 +157,9 @@ scenario::Kind diffusion_kind() {
     c.t_end = p.real("time.end");
     c.dt = p.real("time.dt");
     c.base = solver_options(p);
-    const DiffusionResult r = run_diffusion(
-        c, recorder(ctx, p.integer("output.field_interval"), std::lround(c.t_end / c.dt)));
+    c.tolerance = p.real("check.tolerance");
+    const DiffusionResult r = run_diffusion(c, recorder(ctx, p, c.steps()));
     ctx.progress.finish();
-    const double tol = p.real("check.tolerance");
     auto& m = ctx.result.metrics;
     m["peak_measured"] = r.peak_measured;
     m["peak_reference"] = r.peak_reference;
@@ -209,8 +170,8 @@ scenario::Kind diffusion_kind() {
     m["circulation_max_rel_error"] = r.circulation_max_rel_error;
     ctx.result.reference["model"] =
         "Lamb-Oseen: omega = Gamma/(pi s^2) exp(-r^2/s^2), s^2 = sigma0^2 + 4 nu t";
-    ctx.result.reference["tolerance"] = tol;
-    ctx.result.passed = std::fabs(r.peak_rel_error) < tol && r.circulation_max_rel_error < tol;
+    ctx.result.reference["tolerance"] = c.tolerance;
+    ctx.result.passed = r.passed;
     ctx.result.headline["peak_rel_error"] = r.peak_rel_error;
   };
   return k;
@@ -246,8 +207,7 @@ scenario::Kind outflow_kind() {
     c.t_end = p.real("time.end");
     c.dt = p.real("time.dt");
     c.base = solver_options(p);
-    const OutflowResult r = run_outflow(
-        c, recorder(ctx, p.integer("output.field_interval"), std::lround(c.t_end / c.dt)));
+    const OutflowResult r = run_outflow(c, recorder(ctx, p, c.steps()));
     ctx.progress.finish();
     auto& m = ctx.result.metrics;
     m["impulse_remaining"] = r.impulse_remaining;
@@ -256,12 +216,11 @@ scenario::Kind outflow_kind() {
     m["energy_rise_after_exit"] = r.energy_rise_after_exit;
     m["upstream_max_vorticity"] = r.upstream_max_vorticity;
     auto& rf = ctx.result.reference;
-    rf["impulse_remaining_max"] = 0.01;
-    rf["impulse_rise_after_exit_max"] = 0.005;
-    rf["energy_rise_after_exit_max"] = 1e-4;
-    rf["upstream_max_vorticity_max"] = 0.01;
-    ctx.result.passed = r.impulse_remaining < 0.01 && r.impulse_rise_after_exit < 0.005 &&
-                        r.energy_rise_after_exit < 1e-4 && r.upstream_max_vorticity < 0.01;
+    rf["impulse_remaining_max"] = c.impulse_remaining_max;
+    rf["impulse_rise_after_exit_max"] = c.impulse_rise_max;
+    rf["energy_rise_after_exit_max"] = c.energy_rise_max;
+    rf["upstream_max_vorticity_max"] = c.upstream_vorticity_max;
+    ctx.result.passed = r.passed;
     ctx.result.headline["impulse_remaining"] = r.impulse_remaining;
   };
   return k;
@@ -275,24 +234,27 @@ scenario::Kind reprojection_kind() {
   k.schema.integer("grid.n", 40, {16, 512}, "nodes per axis");
   k.schema.string("vpm.reprojection", std::string("curl"), {"curl", "gradient"},
                   "reprojection method");
-  k.schema.real("check.div_tolerance", 1e-13, Schema::positive(), "",
+  k.schema.real("check.div_tolerance", ReprojectionCase{}.div_tolerance, Schema::positive(), "",
                 "max|div omega| / (max|omega|/h) after");
-  k.schema.real("check.residual_tolerance", 0.15, Schema::positive(), "",
+  k.schema.real("check.residual_tolerance", ReprojectionCase{}.residual_tolerance,
+                Schema::positive(), "",
                 "max|omega - ring| after, as a share of the pollution before");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
-    const ReprojectionResult r =
-        run_reprojection(static_cast<int>(p.integer("grid.n")),
-                         p.string("vpm.reprojection") == "gradient" ? ReprojectionMethod::Gradient
-                                                                    : ReprojectionMethod::Curl);
+    ReprojectionCase c;
+    c.n = static_cast<int>(p.integer("grid.n"));
+    c.method = p.string("vpm.reprojection") == "gradient" ? ReprojectionMethod::Gradient
+                                                          : ReprojectionMethod::Curl;
+    c.div_tolerance = p.real("check.div_tolerance");
+    c.residual_tolerance = p.real("check.residual_tolerance");
+    const ReprojectionResult r = run_reprojection(c);
     auto& m = ctx.result.metrics;
     m["div_before"] = r.div_before;
     m["div_after"] = r.div_after;
     m["pollution"] = r.pollution;
     m["residual"] = r.residual;
-    ctx.result.reference["div_tolerance"] = p.real("check.div_tolerance");
-    ctx.result.reference["residual_tolerance"] = p.real("check.residual_tolerance");
-    ctx.result.passed = r.div_after < p.real("check.div_tolerance") &&
-                        r.residual < p.real("check.residual_tolerance") * r.pollution;
+    ctx.result.reference["div_tolerance"] = c.div_tolerance;
+    ctx.result.reference["residual_tolerance"] = c.residual_tolerance;
+    ctx.result.passed = r.passed;
     ctx.result.headline["div_after"] = r.div_after;
   };
   return k;
@@ -313,7 +275,7 @@ scenario::Kind high_re_kind() {
   k.schema.real("time.turnovers", 8.0, Schema::positive(), "",
                 "duration in core turnover times 4 pi/omega_0");
   k.schema.real("time.dt", 0.0, Schema::nonneg(), "s", "time step (0: 0.6/omega_0)");
-  k.schema.real("check.energy_rise", 0.005, Schema::positive(), "",
+  k.schema.real("check.energy_rise", HighReCase{}.energy_rise_tolerance, Schema::positive(), "",
                 "max rise of E over its running minimum");
   solver_keys(k.schema, "filter", 0.25);
   output_keys(k.schema, 0);
@@ -328,10 +290,9 @@ scenario::Kind high_re_kind() {
     c.turnovers = p.real("time.turnovers");
     c.dt = p.real("time.dt");
     c.base = solver_options(p);
-    const HighReResult r =
-        run_high_re_ring(c, recorder(ctx, p.integer("output.field_interval"), 0));
+    c.energy_rise_tolerance = p.real("check.energy_rise");
+    const HighReResult r = run_high_re_ring(c, recorder(ctx, p, 0));
     ctx.progress.finish();
-    const double tol = p.real("check.energy_rise");
     auto& m = ctx.result.metrics;
     m["max_energy_rise"] = r.max_energy_rise;
     m["energy_change"] = r.energy_change;
@@ -341,9 +302,9 @@ scenario::Kind high_re_kind() {
     m["gamma_m2_s"] = r.gamma;
     m["dt_s"] = r.dt;
     m["steps"] = r.steps;
-    ctx.result.reference["energy_rise_max"] = tol;
+    ctx.result.reference["energy_rise_max"] = c.energy_rise_tolerance;
     ctx.result.reference["regularisation"] = p.string("vpm.regularisation");
-    ctx.result.passed = r.finite && r.max_energy_rise < tol && r.energy_change <= 0.0;
+    ctx.result.passed = r.passed;
     ctx.result.headline["max_energy_rise"] = r.max_energy_rise;
   };
   return k;

@@ -1,10 +1,11 @@
-// Validation cases of the FFT Poisson solver (issue 4; src/flapsim/vpm/poisson.hpp), run by
-// `flapsim validate` and `flapsim run`. Both call the convergence study of
-// src/flapsim/vpm/poisson_study.hpp (the same code as tests/vpm/poisson_test.cpp):
-//   poisson-blob    compact C-infinity bump (poisson_reference.hpp), fully unbounded: relative
-//                   max/L2 velocity and stream-function errors at each N and the order between
-//                   the two finest N, per kernel; passes when the L2 velocity and psi orders
-//                   reach 1.9 / 3.8 / 5.5 / 7.0 for Hej2 / Hej4 / Hej6 / Hej8 (issue 4).
+// Validation cases of the FFT Poisson solver (src/flapsim/vpm/poisson.hpp), run by `flapsim
+// validate` and `flapsim run`. Both run the convergence study of validation/poisson_convergence.hpp
+// (the same code as tests/vpm/poisson_test.cpp):
+//   poisson-blob    compact C-infinity bump (validation/poisson_fields.hpp), fully unbounded:
+//                   relative max/L2 velocity and stream-function errors at each N and the order
+//                   between the two finest N, per kernel; passes when the L2 velocity and psi
+//                   orders reach validation::required_order (1.9 / 3.8 / 5.5 / 7.0 for
+//                   Hej2 / Hej4 / Hej6 / Hej8).
 //   poisson-column  straight column with a compact C-infinity core, unbounded in x, y and
 //                   periodic in z: the same for the velocity, kernels Hej2 / Hej4 / Hej6.
 // Each writes convergence.csv (kernel order, N, errors).
@@ -13,7 +14,7 @@
 
 #include "flapsim/io/output.hpp"
 #include "flapsim/scenario/kind.hpp"
-#include "flapsim/vpm/poisson_study.hpp"
+#include "flapsim/validation/poisson_convergence.hpp"
 
 namespace flapsim::cases {
 namespace {
@@ -21,13 +22,9 @@ namespace {
 using scenario::Params;
 using scenario::Schema;
 using namespace flapsim::vpm;
+using namespace flapsim::validation;
 
-struct KernelCase {
-  GreenKernel kernel;
-  double min_order;  // issue 4: 1.9 (order 2), 3.8 (4), 5.5 (6); 7.0 for the 8th-order kernel
-};
-
-void run_study(StudyField field, const std::vector<KernelCase>& kernels, const Params& p,
+void run_study(StudyField field, const std::vector<GreenKernel>& kernels, const Params& p,
                scenario::RunContext& ctx) {
   std::vector<int> ns;
   for (auto n : p.integers("poisson.resolutions")) ns.push_back(int(n));
@@ -36,16 +33,12 @@ void run_study(StudyField field, const std::vector<KernelCase>& kernels, const P
   auto& csv = ctx.out.timeseries(
       {"kernel_order", "n", "u_err_max", "u_err_l2", "psi_err_max", "psi_err_l2"}, "convergence");
   bool passed = true;
-  std::vector<GreenKernel> ks;
-  for (const KernelCase& kc : kernels) ks.push_back(kc.kernel);
-  const std::vector<Study> studies = convergence_studies(field, ks, ns, FftPlanner::Estimate);
-  for (std::size_t i = 0; i < kernels.size(); ++i) {
-    const KernelCase& kc = kernels[i];
-    const Study& s = studies[i];
-    const std::string name = to_string(kc.kernel);
+  const std::vector<Study> studies = convergence_studies(field, kernels, ns, FftPlanner::Estimate);
+  for (const Study& s : studies) {
+    const std::string name = to_string(s.kernel);
     auto& m = ctx.result.metrics[name];
     for (const StudyPoint& pt : s.points) {
-      csv.row({double(order(kc.kernel)), double(pt.n), pt.u.max_rel, pt.u.l2_rel, pt.psi.max_rel,
+      csv.row({double(order(s.kernel)), double(pt.n), pt.u.max_rel, pt.u.l2_rel, pt.psi.max_rel,
                pt.psi.l2_rel});
       // (Built with += rather than "N" + to_string: GCC 12's -Wrestrict false positive.)
       std::string key = "N";
@@ -61,8 +54,8 @@ void run_study(StudyField field, const std::vector<KernelCase>& kernels, const P
     m["order_u_l2"] = s.order_u_l2;
     m["order_u_max"] = s.order_u_max;
     if (blob) m["order_psi_l2"] = s.order_psi_l2;
-    ctx.result.reference[name]["min_order"] = kc.min_order;
-    const bool ok = s.order_u_l2 >= kc.min_order && (!blob || s.order_psi_l2 >= kc.min_order);
+    ctx.result.reference[name]["min_order"] = required_order(s.kernel);
+    const bool ok = reaches_required_order(s);
     m["passed"] = ok;
     passed = passed && ok;
     ctx.result.headline["order_u_l2_" + name] = s.order_u_l2;
@@ -85,11 +78,7 @@ FLAPSIM_REGISTER_KIND(poisson_blob, [] {
   common_keys(k.schema);
   k.run = [](const Params& p, scenario::RunContext& ctx) {
     run_study(StudyField::BumpBlob,
-              {{GreenKernel::Hej2, 1.9},
-               {GreenKernel::Hej4, 3.8},
-               {GreenKernel::Hej6, 5.5},
-               {GreenKernel::Hej8, 7.0}},
-              p, ctx);
+              {GreenKernel::Hej2, GreenKernel::Hej4, GreenKernel::Hej6, GreenKernel::Hej8}, p, ctx);
   };
   return k;
 }());
@@ -101,8 +90,7 @@ FLAPSIM_REGISTER_KIND(poisson_column, [] {
   k.validation = true;
   common_keys(k.schema);
   k.run = [](const Params& p, scenario::RunContext& ctx) {
-    run_study(StudyField::Column,
-              {{GreenKernel::Hej2, 1.9}, {GreenKernel::Hej4, 3.8}, {GreenKernel::Hej6, 5.5}}, p,
+    run_study(StudyField::Column, {GreenKernel::Hej2, GreenKernel::Hej4, GreenKernel::Hej6}, p,
               ctx);
   };
   return k;

@@ -24,7 +24,7 @@
 //   by finite differences), on 5, 9, 17, ... points first, each level started from the previous
 //   one. This imposes the conditions appendix C iterates towards; its literal point-by-point
 //   relaxation diverges or leaves the wing on these wings at N = 200 and on folded poses at any
-//   N (tests/geometry/appendix_c_study.cpp).
+//   N (studies/appendix_c_study.cpp).
 // - Converged when max_k |r_k| <= tolerance (the sine of the worst orthogonality error). If not
 //   within max_iterations, or if a converged section leaves the contour, throws RunError (step
 //   -1, quantity "lifting-line extraction"): never a silent result.

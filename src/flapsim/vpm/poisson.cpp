@@ -60,6 +60,20 @@ int order(GreenKernel k) {
   return 2;
 }
 
+const char* to_string(GreenKernel k) {
+  switch (k) {
+    case GreenKernel::Hej2:
+      return "Hej2";
+    case GreenKernel::Hej4:
+      return "Hej4";
+    case GreenKernel::Hej6:
+      return "Hej6";
+    case GreenKernel::Hej8:
+      return "Hej8";
+  }
+  return "?";
+}
+
 struct PoissonSolver::Impl {
   Grid grid;
   PoissonOptions opt;

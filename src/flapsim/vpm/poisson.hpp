@@ -58,6 +58,8 @@ struct PoissonOptions {
 
 /// Convergence order of a kernel (2, 4, 6, 8).
 int order(GreenKernel k);
+/// Its name: "Hej2", "Hej4", "Hej6", "Hej8".
+const char* to_string(GreenKernel k);
 
 class PoissonSolver {
  public:

@@ -1,5 +1,5 @@
-// multibody: validation experiments (see checks.hpp).
-#include "flapsim/multibody/checks.hpp"
+// Validation experiments of the multibody engine (multibody_checks.hpp).
+#include "flapsim/validation/multibody_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,9 @@
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/multibody/samples.hpp"
 
-namespace flapsim::multibody::checks {
+namespace flapsim::validation {
+
+using namespace flapsim::multibody;
 
 EnergyConvergence energy_convergence(const Model& m, const State& s0, double dt0, int levels,
                                      double duration) {
@@ -180,4 +182,20 @@ Precession torque_free_precession(double It, double Ia, double mass, double spin
   return r;
 }
 
-}  // namespace flapsim::multibody::checks
+bool passed(const EnergyConvergence& r, double min_order) {
+  bool ok = !r.order.empty();
+  for (double o : r.order) ok = ok && o >= min_order;
+  return ok;
+}
+
+bool passed(const InverseCheck& r, double torque_tolerance, double energy_tolerance) {
+  return r.max_torque_error_rel < torque_tolerance && r.max_kinetic_error_rel < energy_tolerance &&
+         r.max_asymmetry_rel < kMassMatrixAsymmetryTolerance && r.min_eigenvalue_rel > 0.0;
+}
+
+bool passed(const PendulumPeriod& pendulum, const Precession& top, double tolerance) {
+  return pendulum.period > 0.0 && std::abs(pendulum.rel_error) < tolerance &&
+         std::abs(top.rel_error) < tolerance;
+}
+
+}  // namespace flapsim::validation

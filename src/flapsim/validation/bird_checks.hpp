@@ -1,5 +1,5 @@
-// bird: verification routines shared by the unit tests (tests/bird) and the validation cases
-// (src/flapsim/cases/bird_cases.cpp): they run the bird and measure, they do not judge.
+// Verification runs of the bird's multibody model (cases multibody-momentum and feathers-spread,
+// and the bird's tests): they run the bird without air and measure, they do not judge.
 #pragma once
 
 #include <array>
@@ -7,7 +7,7 @@
 
 #include "flapsim/bird/bird.hpp"
 
-namespace flapsim::bird {
+namespace flapsim::validation {
 
 /// Free-floating bird (6 free body coordinates), no gravity, no skeleton damping, wings on the
 /// gait, RK4. The initial body velocity is chosen so that the total linear and angular momentum
@@ -24,8 +24,13 @@ struct MomentumReport {
   double rel_linear() const { return max_linear / linear_scale; }
   double rel_angular() const { return max_angular / angular_scale; }
 };
-MomentumReport momentum_check(const AnatomySpec& a, const GaitParams& g, bool feathers, int periods,
-                              int steps_per_period);
+/// multibody-momentum: max relative drift of the linear and the angular momentum. RK4 keeps the
+/// invariants to O(dt^4): about 1e-11 at 2000 steps per period, so 1e-9 is the claim with margin.
+inline constexpr double kMomentumTolerance = 1e-9;
+/// Both drifts below the tolerance, and the body did recoil (conservation is not trivial).
+bool passed(const MomentumReport& r, double tolerance = kMomentumTolerance);
+MomentumReport momentum_check(const bird::AnatomySpec& a, const bird::GaitParams& g, bool feathers,
+                              int periods, int steps_per_period);
 
 /// Body fixed, no gravity, wings on the gait, feathers settled at t = 0 then integrated (RK4).
 /// Over the last period: order of the feathers along the trailing edge and p3's alignment.
@@ -33,11 +38,11 @@ struct SpreadReport {
   /// Per neighbouring pair k = (feather k, feather k+1) = (outer, inner), both wings: minimum
   /// over time of (tip_outer − tip_inner)·û (m), û the unit vector from the inner to the outer
   /// feather's root. > 0: along the trailing edge the tips come in the order of their roots.
-  std::array<double, kFeathers - 1> min_tip_order{};
+  std::array<double, bird::kFeathers - 1> min_tip_order{};
   /// Range over time of the signed angle (rad) from the inner to the outer shaft about the
   /// wing normal (> 0: the pair diverges toward the tips; < 0: it converges). Informative.
-  std::array<double, kFeathers - 1> min_angle{};
-  std::array<double, kFeathers - 1> max_angle{};
+  std::array<double, bird::kFeathers - 1> min_angle{};
+  std::array<double, bird::kFeathers - 1> max_angle{};
   /// Minimum over time and pairs of the distance (m) between neighbouring shafts projected on
   /// the wing plane (> 0: they never cross).
   double min_shaft_distance = 0.0;
@@ -47,11 +52,14 @@ struct SpreadReport {
   double settle_rate = 0.0;          ///< rad/s left after settle_feathers
   long steps = 0;
 };
-SpreadReport feather_spread_check(const AnatomySpec& a, const GaitParams& g, int periods,
-                                  int steps_per_period);
+/// feathers-spread: tips in root order for every pair, shafts never cross, p3 rigid on the hand
+/// (misalignment below 1e-12 rad: round-off).
+bool passed(const SpreadReport& r);
+SpreadReport feather_spread_check(const bird::AnatomySpec& a, const bird::GaitParams& g,
+                                  int periods, int steps_per_period);
 
 /// Body fixed, no gravity, wings on the gait, feathers settled then integrated (RK4): over the
-/// last period, the mean joint power (eq. 7, power.hpp) and the mean power dissipated by the
+/// last period, the mean joint power (eq. 7, bird/power.hpp) and the mean power dissipated by the
 /// feather dampers. For a periodic motion they are equal (kinetic energy, tendon and spring
 /// energies return to their values), whatever the feathers do: an energy-consistency check of
 /// torques, feathers and tendons together.
@@ -62,7 +70,7 @@ struct PowerBalanceReport {
   long steps = 0;
   double rel_error() const { return std::abs(P_mean - P_diss_mean) / P_diss_mean; }
 };
-PowerBalanceReport power_balance_check(const AnatomySpec& a, const GaitParams& g, int periods,
-                                       int steps_per_period);
+PowerBalanceReport power_balance_check(const bird::AnatomySpec& a, const bird::GaitParams& g,
+                                       int periods, int steps_per_period);
 
-}  // namespace flapsim::bird
+}  // namespace flapsim::validation

@@ -1,5 +1,5 @@
-// bird: verification runs shared by tests and validation cases (see checks.hpp).
-#include "flapsim/bird/checks.hpp"
+// Verification runs of the bird's multibody model (bird_checks.hpp).
+#include "flapsim/validation/bird_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,9 @@
 #include "flapsim/multibody/energy.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 
-namespace flapsim::bird {
+namespace flapsim::validation {
+
+using namespace flapsim::bird;
 
 namespace mb = flapsim::multibody;
 
@@ -218,4 +220,14 @@ PowerBalanceReport power_balance_check(const AnatomySpec& a, const GaitParams& g
   return r;
 }
 
-}  // namespace flapsim::bird
+bool passed(const MomentumReport& r, double tolerance) {
+  return r.rel_linear() < tolerance && r.rel_angular() < tolerance && r.body_travel > 1e-4;
+}
+
+bool passed(const SpreadReport& r) {
+  bool ordered = true;
+  for (double d : r.min_tip_order) ordered = ordered && d > 0.0;
+  return ordered && r.min_shaft_distance > 0.0 && r.max_p3_misalignment < 1e-12;
+}
+
+}  // namespace flapsim::validation

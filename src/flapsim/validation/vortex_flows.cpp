@@ -1,10 +1,14 @@
-#include "flapsim/vpm/vortex_flows.hpp"
+// Closed-form vortex flows (vortex_flows.hpp).
+#include "flapsim/validation/vortex_flows.hpp"
 
 #include <cmath>
 
 #include "flapsim/core/error.hpp"
 
-namespace flapsim::vpm {
+namespace flapsim::validation {
+
+using vpm::Grid;
+using vpm::VectorField;
 
 VectorField gaussian_ring(const Grid& g, const RingSpec& ring) {
   FLAPSIM_CHECK(ring.R > 0 && ring.a > 0, "ring radius and core must be positive");
@@ -85,4 +89,4 @@ VectorField lamb_oseen_column(const Grid& g, double x0, double y0, double gamma,
   return w;
 }
 
-}  // namespace flapsim::vpm
+}  // namespace flapsim::validation

@@ -1,11 +1,13 @@
-// Convergence studies (poisson_study.hpp).
-#include "flapsim/vpm/poisson_study.hpp"
+// Convergence studies of the Poisson solver (poisson_convergence.hpp).
+#include "flapsim/validation/poisson_convergence.hpp"
 
 #include <cmath>
 
 #include "flapsim/core/error.hpp"
 
-namespace flapsim::vpm {
+namespace flapsim::validation {
+
+using namespace flapsim::vpm;
 
 const char* to_string(StudyField f) {
   switch (f) {
@@ -21,18 +23,24 @@ const char* to_string(StudyField f) {
   return "?";
 }
 
-const char* to_string(GreenKernel k) {
+double required_order(GreenKernel k) {
   switch (k) {
     case GreenKernel::Hej2:
-      return "Hej2";
+      return 1.9;
     case GreenKernel::Hej4:
-      return "Hej4";
+      return 3.8;
     case GreenKernel::Hej6:
-      return "Hej6";
+      return 5.5;
     case GreenKernel::Hej8:
-      return "Hej8";
+      return 7.0;
   }
-  return "?";
+  return 0.0;
+}
+
+bool reaches_required_order(const Study& s) {
+  const bool blob = s.field == StudyField::BumpBlob || s.field == StudyField::SphereVortex;
+  const double need = required_order(s.kernel);
+  return s.order_u_l2 >= need && (!blob || s.order_psi_l2 >= need);
 }
 
 namespace {
@@ -123,4 +131,4 @@ Study convergence_study(StudyField field, GreenKernel kernel, const std::vector<
   return convergence_studies(field, {kernel}, ns, planner).front();
 }
 
-}  // namespace flapsim::vpm
+}  // namespace flapsim::validation

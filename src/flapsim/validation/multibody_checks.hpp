@@ -1,6 +1,7 @@
-// multibody: validation experiments against analytic references, shared by the unit tests and
-// the `flapsim validate` cases (multibody-energy, multibody-inverse, multibody-analytic). Each
-// returns the measured numbers; the callers compare them with their tolerances.
+// Validation of the multibody engine against exact references (cases multibody-energy,
+// multibody-inverse, multibody-analytic, and the engine's tests): each experiment returns the
+// measured numbers; the verdicts compare them with the tolerances below (the defaults of the
+// cases' check.* keys).
 #pragma once
 
 #include <vector>
@@ -8,7 +9,7 @@
 #include "flapsim/multibody/model.hpp"
 #include "flapsim/multibody/state.hpp"
 
-namespace flapsim::multibody::checks {
+namespace flapsim::validation {
 
 // ---- energy conservation and its convergence order ---------------------------------------
 struct EnergyConvergence {
@@ -20,8 +21,12 @@ struct EnergyConvergence {
 };
 /// Integrates a passive model (no damping, no prescribed coordinates) from s0 with RK4 for
 /// `duration` (s) at dt0, dt0/2, ... (`levels` step sizes).
-EnergyConvergence energy_convergence(const Model& m, const State& s0, double dt0, int levels,
-                                     double duration);
+EnergyConvergence energy_convergence(const multibody::Model& m, const multibody::State& s0,
+                                     double dt0, int levels, double duration);
+/// multibody-energy: every measured order at least this (RK4 is 4; 0.3 margin for
+/// pre-asymptotic steps).
+inline constexpr double kEnergyMinOrder = 3.7;
+bool passed(const EnergyConvergence& r, double min_order = kEnergyMinOrder);
 
 // ---- inverse vs forward dynamics, mass matrix ---------------------------------------------
 struct InverseCheck {
@@ -31,10 +36,19 @@ struct InverseCheck {
   double max_kinetic_error_rel = 0.0;  ///< max |½ q̇ᵀ M q̇ − T| / T at random states
   int trajectory_samples = 0, random_states = 0;
 };
-/// On a random tree (samples::random_tree(seed, frames)): forward dynamics (ABA) trajectory by
-/// RK4 under time-varying joint torques τ_i(t) = 0.5 sin(3t + i) N·m for `steps` steps of dt
-/// (s); inverse dynamics (RNEA) at every `every`-th state. Then `states` random states for M.
+/// On a random tree (multibody::samples::random_tree(seed, frames)): forward dynamics (ABA)
+/// trajectory by RK4 under time-varying joint torques τ_i(t) = 0.5 sin(3t + i) N·m for `steps`
+/// steps of dt (s); inverse dynamics (RNEA) at every `every`-th state. Then `states` random states
+/// for M.
 InverseCheck inverse_check(unsigned seed, int frames, int steps, double dt, int every, int states);
+/// multibody-inverse: exact algorithms, so round-off only. Relative torque error, relative
+/// kinetic-energy error, relative asymmetry of M.
+inline constexpr double kInverseTorqueTolerance = 1e-9;
+inline constexpr double kInverseEnergyTolerance = 1e-12;
+inline constexpr double kMassMatrixAsymmetryTolerance = 1e-14;
+/// Torques and kinetic energy within the tolerances, M symmetric and positive definite.
+bool passed(const InverseCheck& r, double torque_tolerance = kInverseTorqueTolerance,
+            double energy_tolerance = kInverseEnergyTolerance);
 
 // ---- closed-form cases ---------------------------------------------------------------------
 struct PendulumPeriod {
@@ -56,4 +70,9 @@ struct Precession {
 Precession torque_free_precession(double It, double Ia, double mass, double spin, double dt,
                                   double duration);
 
-}  // namespace flapsim::multibody::checks
+/// multibody-analytic: max relative error of the period and of the precession rate.
+inline constexpr double kAnalyticTolerance = 1e-6;
+bool passed(const PendulumPeriod& pendulum, const Precession& top,
+            double tolerance = kAnalyticTolerance);
+
+}  // namespace flapsim::validation

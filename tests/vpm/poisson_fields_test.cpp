@@ -1,11 +1,11 @@
-// The closed-form fields of src/flapsim/vpm/poisson_reference.hpp are what they claim:
+// The closed-form fields of src/flapsim/validation/poisson_fields.hpp are what they claim:
 // checked by finite differences (omega = -lap psi, u = curl psi, curl u = omega, div u = 0,
 // lap phi = f), so that the solver tests compare against a right answer.
-#include "flapsim/vpm/poisson_reference.hpp"
+#include "flapsim/validation/poisson_fields.hpp"
 
 #include <gtest/gtest.h>
 
-namespace flapsim::vpm {
+namespace flapsim::validation {
 namespace {
 
 constexpr double kStep =
@@ -88,4 +88,4 @@ TEST(PoissonReference, ColumnIsConsistent) {
 }
 
 }  // namespace
-}  // namespace flapsim::vpm
+}  // namespace flapsim::validation

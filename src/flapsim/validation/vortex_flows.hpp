@@ -1,5 +1,6 @@
-// Closed-form vortex flows used as initial conditions and references by the validation cases
-// (tests/vpm, src/flapsim/cases/vpm_cases.cpp). Positions in frame D (m), SI units.
+// Closed-form vortex flows: the initial conditions and references of the VPM validation
+// drivers (vortex_ring.hpp, diffusion.hpp, outflow.hpp, reprojection.hpp) and of the solver's
+// tests. Fields are sampled on a vpm::Grid; positions in frame D (m), SI units.
 #pragma once
 
 #include <vector>
@@ -7,7 +8,7 @@
 #include "flapsim/core/types.hpp"
 #include "flapsim/vpm/grid.hpp"
 
-namespace flapsim::vpm {
+namespace flapsim::validation {
 
 /// A vortex ring with a Gaussian core: omega = Gamma/(pi a^2) exp(-s^2/a^2) e_theta, s the
 /// distance to the core circle of radius R about `center`, in the plane normal to `axis`
@@ -24,7 +25,7 @@ struct RingSpec {
   std::vector<double> amp;    ///< relative amplitudes (same length as modes)
   std::vector<double> phase;  ///< rad
 };
-VectorField gaussian_ring(const Grid& grid, const RingSpec& ring);
+vpm::VectorField gaussian_ring(const vpm::Grid& grid, const RingSpec& ring);
 
 /// Saffman's speed of a thin ring with a Gaussian core (Saffman 1970, Stud. Appl. Math. 49,
 /// 371-380; Saffman 1992, Vortex Dynamics, section 10.3):
@@ -36,7 +37,7 @@ double saffman_gaussian_constant();
 
 /// Axial position (m) of a ring about `axis` through `center`: the impulse-weighted centroid
 /// sum z p / sum p, p = (r x omega).axis, r = x - center, z = r.axis.
-double ring_axial_position(const Grid& grid, const VectorField& omega, const Vec3& center,
+double ring_axial_position(const vpm::Grid& grid, const vpm::VectorField& omega, const Vec3& center,
                            const Vec3& axis);
 
 /// Lamb-Oseen vortex column along z through (x0, y0): omega_z = Gamma/(pi s^2) exp(-r^2/s^2),
@@ -44,6 +45,7 @@ double ring_axial_position(const Grid& grid, const VectorField& omega, const Vec
 double lamb_oseen_omega(double gamma, double sigma, double r);
 /// Its circulation inside radius r: Gamma (1 - exp(-r^2/sigma^2)) (m^2/s).
 double lamb_oseen_circulation(double gamma, double sigma, double r);
-VectorField lamb_oseen_column(const Grid& grid, double x0, double y0, double gamma, double sigma);
+vpm::VectorField lamb_oseen_column(const vpm::Grid& grid, double x0, double y0, double gamma,
+                                   double sigma);
 
-}  // namespace flapsim::vpm
+}  // namespace flapsim::validation

@@ -1,5 +1,6 @@
-// Closed-form fields for validating the Poisson solver (poisson.hpp): used by the unit tests,
-// the poisson-blob / poisson-column validation cases and the benchmark.
+// Closed-form fields for validating the Poisson solver (vpm/poisson.hpp): the references of the
+// convergence study (poisson_convergence.hpp) behind the poisson-blob / poisson-column cases,
+// of the solver's tests and of its benchmark.
 //
 // Both are built from C-infinity, compactly supported sources around the smooth step
 //   S(x) = 0 (x <= 0), 1 (x >= 1), 1 / (1 + exp(c (1/x - 1/(1-x)))) in between (c = sharpness),
@@ -32,7 +33,7 @@
 #include "flapsim/core/types.hpp"
 #include "flapsim/vpm/grid.hpp"
 
-namespace flapsim::vpm {
+namespace flapsim::validation {
 
 /// The smooth step S and its first three derivatives at x: {S, S', S'', S'''}.
 std::array<double, 4> smooth_step(double x, double sharp = 1.0);
@@ -77,8 +78,10 @@ struct PerturbedColumn {
 };
 
 /// Sample a vector function of position [frame D] at every node of the grid.
-void sample(const Grid& grid, const std::function<Vec3(const Vec3&)>& fn, VectorField& out);
-void sample(const Grid& grid, const std::function<double(const Vec3&)>& fn, ScalarField& out);
+void sample(const vpm::Grid& grid, const std::function<Vec3(const Vec3&)>& fn,
+            vpm::VectorField& out);
+void sample(const vpm::Grid& grid, const std::function<double(const Vec3&)>& fn,
+            vpm::ScalarField& out);
 
 /// Errors of a computed field against a reference on the same grid, relative to the reference:
 /// max_rel = max|a - b| / max|b| (|.| the vector norm), l2_rel = ||a - b||_2 / ||b||_2.
@@ -86,7 +89,7 @@ struct FieldError {
   double max_rel = 0.0;
   double l2_rel = 0.0;
 };
-FieldError field_error(const VectorField& computed, const VectorField& reference);
-FieldError field_error(const ScalarField& computed, const ScalarField& reference);
+FieldError field_error(const vpm::VectorField& computed, const vpm::VectorField& reference);
+FieldError field_error(const vpm::ScalarField& computed, const vpm::ScalarField& reference);
 
-}  // namespace flapsim::vpm
+}  // namespace flapsim::validation

@@ -1,12 +1,17 @@
-// Closed-form validation fields (poisson_reference.hpp).
-#include "flapsim/vpm/poisson_reference.hpp"
+// Closed-form fields of the Poisson solver's validation (poisson_fields.hpp).
+#include "flapsim/validation/poisson_fields.hpp"
 
 #include <array>
 #include <cmath>
 
 #include "flapsim/core/error.hpp"
 
-namespace flapsim::vpm {
+namespace flapsim::validation {
+
+using vpm::Grid;
+using vpm::ScalarField;
+using vpm::VectorField;
+
 namespace {
 
 // Truncated Taylor series sum_{i<=N} c[i] t^i (derivative n = n! c[n]).
@@ -291,4 +296,4 @@ FieldError field_error(const ScalarField& a, const ScalarField& b) {
   return {emax / bmax, std::sqrt(e2 / b2)};
 }
 
-}  // namespace flapsim::vpm
+}  // namespace flapsim::validation
