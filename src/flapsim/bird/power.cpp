@@ -40,36 +40,4 @@ double feather_dissipation(const Bird& b, const VecX& rate) {
   return P;
 }
 
-PeriodAverage::PeriodAverage(double period_s) : T_(period_s) {
-  FLAPSIM_CHECK(period_s > 0.0, "PeriodAverage: period must be positive");
-}
-
-void PeriodAverage::add(double t, double value) {
-  FLAPSIM_CHECK(s_.empty() || t > s_.back().first, "PeriodAverage: times must increase");
-  s_.emplace_back(t, value);
-  // Keep one sample at or before t − T so that the window is always covered.
-  while (s_.size() > 2 && s_[1].first <= t - T_) s_.pop_front();
-}
-
-bool PeriodAverage::full() const {
-  return s_.size() >= 2 && s_.front().first <= s_.back().first - T_ * (1.0 - 1e-12);
-}
-
-double PeriodAverage::mean() const {
-  FLAPSIM_CHECK(full(), "PeriodAverage: less than one period of samples");
-  const double t0 = s_.back().first - T_;
-  double integral = 0.0;
-  for (std::size_t i = 1; i < s_.size(); ++i) {
-    double ta = s_[i - 1].first, fa = s_[i - 1].second;
-    const double tb = s_[i].first, fb = s_[i].second;
-    if (tb <= t0) continue;
-    if (ta < t0) {  // cut the oldest interval at t0 (linear interpolation)
-      fa += (fb - fa) * (t0 - ta) / (tb - ta);
-      ta = t0;
-    }
-    integral += 0.5 * (fa + fb) * (tb - ta);
-  }
-  return integral / T_;
-}
-
 }  // namespace flapsim::bird

@@ -1,4 +1,5 @@
-// bird: mechanical power of the wing joints (section 4.2) and its period average (eq. 7).
+// bird: mechanical power of the wing joints (section 4.2); its period average (eq. 7) is
+// control::PeriodAverage.
 //
 //   P(t) = Σ τ_i q̇_i   over the driven wing joints (shoulder ×3, elbow, wrist ×2, both wings)
 //   P̄(t) = (1/T) ∫_{t−T}^{t} P dt′                                                   (eq. 7)
@@ -16,7 +17,6 @@
 #pragma once
 
 #include <array>
-#include <deque>
 
 #include "flapsim/bird/bird.hpp"
 
@@ -30,22 +30,5 @@ std::array<std::array<double, kWingJoints>, 2> joint_power(const Bird& b, const 
 double mechanical_power(const Bird& b, const VecX& q, const VecX& qd, const VecX& tau);
 /// Power (W) dissipated by the feather dampers, Σ C q̇² (q̇ = multibody Data::rate).
 double feather_dissipation(const Bird& b, const VecX& rate);
-
-/// Running mean over the last period T (eq. 7) of samples (t, value), trapezoidal rule.
-/// Samples must come in increasing time; the window is exact when T is a multiple of the
-/// sample spacing, otherwise the oldest interval is cut linearly.
-class PeriodAverage {
- public:
-  explicit PeriodAverage(double period_s);
-  void add(double t, double value);
-  /// Mean over [t_last − T, t_last]; requires full() (a whole period of samples).
-  double mean() const;
-  bool full() const;
-  double period() const { return T_; }
-
- private:
-  double T_;
-  std::deque<std::pair<double, double>> s_;
-};
 
 }  // namespace flapsim::bird

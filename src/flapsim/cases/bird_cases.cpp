@@ -1,17 +1,17 @@
 // Scenario kinds of the bird's body without air: the gait of the ibis with the body held fixed
 // (`ibis-gait`, also the pigeon embodiment) and the validation cases `multibody-momentum` and
 // `feathers-spread`. The keys are the parameter groups of params.hpp; the runs are
-// coupling::run_gait (coupling/gait_run.hpp) and the checks of bird/checks.hpp.
+// coupling::run_gait (coupling/gait_run.hpp) and the checks of validation/bird_checks.hpp.
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "flapsim/bird/checks.hpp"
 #include "flapsim/bird/mjcf.hpp"
 #include "flapsim/cases/params.hpp"
 #include "flapsim/coupling/gait_run.hpp"
 #include "flapsim/scenario/kind.hpp"
+#include "flapsim/validation/bird_checks.hpp"
 
 namespace flapsim::cases {
 
@@ -78,12 +78,12 @@ FLAPSIM_REGISTER_KIND(multibody_momentum, [] {
   gait_keys(k.schema);
   k.schema.integer("time.periods", 2, {1, 100}, "flapping periods");
   k.schema.integer("time.steps_per_period", 2000, {20, 1000000}, "RK4 steps per period");
-  k.schema.real("check.tolerance", 1e-9, Schema::positive(), "",
+  k.schema.real("check.tolerance", validation::kMomentumTolerance, Schema::positive(), "",
                 "max relative drift of linear and angular momentum");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
     const int spp = static_cast<int>(p.integer("time.steps_per_period"));
-    const fb::MomentumReport r =
-        fb::momentum_check(anatomy_from(p), gait_from(p), p.boolean("feathers.enabled"),
+    const validation::MomentumReport r =
+        validation::momentum_check(anatomy_from(p), gait_from(p), p.boolean("feathers.enabled"),
                            static_cast<int>(p.integer("time.periods")), ctx.quick ? spp / 2 : spp);
     const double tol = p.real("check.tolerance");
     auto& mt = ctx.result.metrics;
@@ -99,8 +99,7 @@ FLAPSIM_REGISTER_KIND(multibody_momentum, [] {
     mt["steps"] = r.steps;
     ctx.result.reference["momentum"] = "exactly conserved (zero initial momentum, no gravity)";
     ctx.result.reference["tolerance_rel"] = tol;
-    // body_travel > 0: the body recoils, so conservation is not trivially satisfied.
-    ctx.result.passed = r.rel_linear() < tol && r.rel_angular() < tol && r.body_travel > 1e-4;
+    ctx.result.passed = validation::passed(r, tol);
   };
   return k;
 }());
@@ -115,17 +114,15 @@ FLAPSIM_REGISTER_KIND(feathers_spread, [] {
   k.schema.integer("time.periods", 2, {1, 100}, "flapping periods (the last one is checked)");
   k.schema.integer("time.steps_per_period", 1000, {20, 1000000}, "RK4 steps per period");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
-    const fb::SpreadReport r = fb::feather_spread_check(
+    const validation::SpreadReport r = validation::feather_spread_check(
         anatomy_from(p), gait_from(p), static_cast<int>(p.integer("time.periods")),
         static_cast<int>(p.integer("time.steps_per_period")));
     auto& mt = ctx.result.metrics;
-    bool ordered = true;
     for (int k2 = 0; k2 + 1 < fb::kFeathers; ++k2) {
       const std::string pair = std::string(fb::feather_name(k2)) + "-" + fb::feather_name(k2 + 1);
       mt["tip_order_min_m"][pair] = r.min_tip_order[k2];
       mt["fan_angle_min_deg"][pair] = r.min_angle[k2] * kRadToDeg;
       mt["fan_angle_max_deg"][pair] = r.max_angle[k2] * kRadToDeg;
-      ordered = ordered && r.min_tip_order[k2] > 0.0;
     }
     mt["shaft_distance_min_m"] = r.min_shaft_distance;
     mt["p3_misalignment_max_rad"] = r.max_p3_misalignment;
@@ -134,7 +131,7 @@ FLAPSIM_REGISTER_KIND(feathers_spread, [] {
     ctx.result.reference["tip_order_min_m"] = "> 0 for every pair (tips in root order)";
     ctx.result.reference["shaft_distance_min_m"] = "> 0 (neighbouring shafts never cross)";
     ctx.result.reference["p3_misalignment_max_rad"] = "< 1e-12 (rigid on the hand)";
-    ctx.result.passed = ordered && r.min_shaft_distance > 0.0 && r.max_p3_misalignment < 1e-12;
+    ctx.result.passed = validation::passed(r);
   };
   return k;
 }());

@@ -94,12 +94,11 @@ class CvRecorder {
     }
     append_cv_columns(pending_, F, F2, pending_drag_);
     if (csv) csv->row(pending_);
-    const double t = pending_[0];
     pending_.clear();
     if (std::isfinite(F.x())) {  // means over the steps that have a CV force
       VecX v(9);
       v << F, F2, pending_drag_;
-      means_[pending_step_ / spp_].push_held(t, t + dt_, v);
+      means_[pending_step_ / spp_].push_held(pending_step_ * dt_, (pending_step_ + 1) * dt_, v);
       ++counts_[pending_step_ / spp_];
     }
     if (pending_step_ >= nsteps_ - spp_) {
@@ -193,7 +192,7 @@ RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progre
     count(bird, r, res.health);
     VecX f(4);
     f << r.force_line.x(), r.force_line.z(), r.moment_cog.y(), r.power;
-    period.push_held(r.t, r.t + o.dt, f);
+    period.push_held(i * o.dt, (i + 1) * o.dt, f);  // step i's interval: steps tile time
     if ((i + 1) % spp == 0) {
       const VecX m = period.mean();
       res.periods.push_back({m[0], m[1], m[2], m[3]});

@@ -1,5 +1,5 @@
-// bird: verification runs shared by tests and validation cases (see checks.hpp).
-#include "flapsim/bird/checks.hpp"
+// Verification runs of the bird's multibody model (bird_checks.hpp).
+#include "flapsim/validation/bird_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,14 @@
 #include <Eigen/LU>
 
 #include "flapsim/bird/power.hpp"
+#include "flapsim/control/period_average.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/multibody/energy.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 
-namespace flapsim::bird {
+namespace flapsim::validation {
+
+using namespace flapsim::bird;
 
 namespace mb = flapsim::multibody;
 
@@ -201,21 +204,33 @@ PowerBalanceReport power_balance_check(const AnatomySpec& a, const GaitParams& g
   mb::Loads loads(m);
   mb::Data d(m);
   const double T = 1.0 / gp.f, dt = T / steps_per_period;
-  PeriodAverage P(T), D(T);
+  control::PeriodAverage avg(T);  // eq. 7 of (joint power, feather dissipation)
   PowerBalanceReport r;
   const long n = static_cast<long>(periods) * steps_per_period;
   for (long i = 0; i <= n; ++i) {
     if (i > 0) integ.step_rk4(m, motion, loads, dt, s, d);
     integ.evaluate(m, motion, loads, s, d);
     const double p = mechanical_power(b, s.q, s.qd, d.tau);
-    P.add(s.t, p);
-    D.add(s.t, feather_dissipation(b, d.rate));
+    VecX f(2);
+    f << p, feather_dissipation(b, d.rate);
+    avg.push(s.t, f);
     if (i >= n - steps_per_period) r.P_max = std::max(r.P_max, std::abs(p));
   }
-  r.P_mean = P.mean();
-  r.P_diss_mean = D.mean();
+  const VecX mean = avg.mean();
+  r.P_mean = mean[0];
+  r.P_diss_mean = mean[1];
   r.steps = n;
   return r;
 }
 
-}  // namespace flapsim::bird
+bool passed(const MomentumReport& r, double tolerance) {
+  return r.rel_linear() < tolerance && r.rel_angular() < tolerance && r.body_travel > 1e-4;
+}
+
+bool passed(const SpreadReport& r) {
+  bool ordered = true;
+  for (double d : r.min_tip_order) ordered = ordered && d > 0.0;
+  return ordered && r.min_shaft_distance > 0.0 && r.max_p3_misalignment < 1e-12;
+}
+
+}  // namespace flapsim::validation
