@@ -1,6 +1,6 @@
 // Elliptic wing in a prescribed (free-stream-convected) wake, run to steady state at a coarse
 // resolution: Prandtl's lifting-line results. The validation case `elliptic-wing` does the
-// same at finer resolutions with the tolerances of the issue.
+// same at finer resolutions, against its own tolerances (its tolerance.* keys).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ TEST(EllipticWing, CoarsePrescribedWakeIsNearPrandtl) {
   // (measured +0.32 delta/b on C_L and -1.05 delta/b on C_Di: docs/validation/liftingline.md),
   // i.e. +2 % and -6.6 % here; the bounds 3 % and 10 % leave room for the short wake (4 spans:
   // 0.3 %) but fail for a wrong lift slope or a missing factor in the downwash. The validation
-  // case `elliptic-wing` meets 2 % / 5 % at h = b/96.
+  // case `elliptic-wing` applies its tolerance.* keys at the fine resolution (h = b/96).
   EXPECT_NEAR(s.cl / cl, 1.0, 0.03);
   EXPECT_NEAR(s.cdi / cdi, 1.0, 0.10);
   // Circulation: elliptic within 5 % of the root value away from the tips (|2y/b| <= 0.9).

@@ -1,4 +1,4 @@
-// The lifting line coupled to the VPM flow solver (the glue of cases/liftingline_cases.cpp):
+// The lifting line coupled to the VPM flow solver (the glue of validation/wing_wake.cpp):
 // wake-only sampling, shed particles added, bound vorticity set every step. Over the first
 // span of travel of an impulsively started elliptic wing the VPM wake has hardly rolled up, so
 // the line's lift history must agree with the same line in the prescribed (free-stream-

@@ -2,7 +2,7 @@
 // the particle flow"): circulation by Kutta-Joukowski with the polar, forces, and the bound and
 // shed vorticity handed to the flow solver as particles. Several lines share one flow.
 //
-// Per step (the caller owns the flow solver; see cases/liftingline_cases.cpp):
+// Per step (the caller owns the flow solver; see validation/wing_run.cpp):
 //   1. set line.geometry of every line (points may differ from the last step in every way);
 //   2. sample the flow at every point: free stream + FREE (wake) vorticity only, not the
 //      bound vorticity of the lines (u_flow, m/s, frame D);
@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "flapsim/core/air.hpp"
 #include "flapsim/liftingline/line.hpp"
 #include "flapsim/liftingline/sheet.hpp"
 #include "flapsim/polar/polar.hpp"
@@ -44,8 +45,8 @@
 namespace flapsim::liftingline {
 
 struct LineParams {
-  double rho = 1.225;                  ///< air density, kg/m^3
-  double nu = 1.5e-5;                  ///< kinematic viscosity, m^2/s
+  double rho = kAirDensity;            ///< air density, kg/m^3
+  double nu = kAirViscosity;           ///< kinematic viscosity, m^2/s
   double delta = 0.05;                 ///< m, core radius of the lines' own Biot-Savart; use ~2h
   double spacing = 0.025;              ///< m, largest sheet element / particle spacing; use ~h
   double particle_volume = 1.5625e-5;  ///< m^3 carried by each particle; use h^3
