@@ -30,6 +30,18 @@ Kind make_kind() {
 
 const bool registered = register_kind(make_kind());
 
+// Two keys one edit apart, as the gait's A_sX / A_sY: a typo in letter case must name the
+// key it differs from only in case.
+const bool registered_case = register_kind([] {
+  Kind k;
+  k.name = "schema-test-case";
+  k.summary = "keys that differ in one letter";
+  k.schema.real("gait.A_sX", 0.1, {}, "m", "stroke amplitude along X")
+      .real("gait.A_sY", 0.2, {}, "m", "stroke amplitude along Y");
+  k.run = [](const Params&, RunContext&) {};
+  return k;
+}());
+
 std::string msg_of(const std::function<void()>& f) {
   try {
     f();
@@ -76,6 +88,20 @@ TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
   EXPECT_THAT(m, HasSubstr("f.toml:5"));
   EXPECT_THAT(m, HasSubstr("unknown key 'flow.sped'"));
   EXPECT_THAT(m, HasSubstr("did you mean 'flow.speed'"));
+}
+
+TEST(Scenario, UnknownKeySuggestsTheKeyThatDiffersOnlyInCase) {
+  ASSERT_TRUE(registered_case);
+  auto suggestion = [](const std::string& toml_text) {
+    return msg_of([&] { parse_scenario("kind = \"schema-test-case\"\n" + toml_text, "c.toml"); });
+  };
+  EXPECT_THAT(suggestion("[gait]\nA_sx = 1\n"), HasSubstr("did you mean 'gait.A_sX'"));
+  EXPECT_THAT(suggestion("[gait]\nA_sy = 1\n"), HasSubstr("did you mean 'gait.A_sY'"));
+  // Differing only in case is a match however many letters differ.
+  EXPECT_THAT(suggestion("[gait]\na_SX = 1\n"), HasSubstr("did you mean 'gait.A_sX'"));
+  // Otherwise the nearest by edit distance, ignoring case.
+  EXPECT_THAT(suggestion("[gait]\nA_sYy = 1\n"), HasSubstr("did you mean 'gait.A_sY'"));
+  EXPECT_THAT(suggestion("[gait]\nperiod = 1\n"), HasSubstr("flapsim describe KIND"));
 }
 
 TEST(Scenario, UnknownTableIsAnError) {

@@ -1,9 +1,11 @@
 #include "flapsim/scenario/parse.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <toml++/toml.h>
 
@@ -85,13 +87,26 @@ std::size_t distance(const std::string& a, const std::string& b) {
   return d[b.size()];
 }
 
-std::string unknown_key_message(const Schema& schema, const std::string& path) {
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// The schema key a mistyped path most likely meant: one that differs only in letter case, else
+/// the nearest by edit distance ignoring case (ties: the nearest with case), within 3 edits.
+std::string nearest_key(const Schema& schema, const std::string& path) {
+  const std::string p = lower(path);
   std::string best;
-  std::size_t best_d = 4;
+  std::pair<std::size_t, std::size_t> best_d{4, 0};  // (distance ignoring case, with case)
   for (const Key& k : schema.keys()) {
-    std::size_t dk = distance(path, k.path);
+    const std::pair<std::size_t, std::size_t> dk{distance(p, lower(k.path)), distance(path, k.path)};
     if (dk < best_d) best_d = dk, best = k.path;
   }
+  return best;
+}
+
+std::string unknown_key_message(const Schema& schema, const std::string& path) {
+  const std::string best = nearest_key(schema, path);
   std::string msg = "unknown key '" + path + "'";
   if (!best.empty()) msg += " (did you mean '" + best + "'?)";
   else msg += " (`flapsim describe KIND` lists the keys)";
