@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,7 +49,11 @@ void oscillator(const scenario::Params& p, scenario::RunContext& ctx) {
   ctx.result.metrics["energy_drift"] = max_drift;
   // Symplectic Euler: the energy error is bounded by O(w dt) relative (it does not grow).
   ctx.result.reference["energy_drift_max"] = w * dt;
-  ctx.result.passed = max_drift <= w * dt;
+  ctx.result.add_row("x at the end", x, "m");
+  ctx.result.add_row("steps", std::to_string(n));
+  char drift[80];
+  std::snprintf(drift, sizeof drift, "%.3g > %.3g", max_drift, w * dt);
+  ctx.result.check("energy drift", max_drift <= w * dt, drift);
 }
 
 scenario::Kind osc_kind(const std::string& name, bool validation) {
@@ -104,7 +109,9 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
+nlohmann::json summary(const fs::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "summary.json"));
+}
 
 }  // namespace
 
@@ -114,7 +121,14 @@ TEST(Cli, RunWritesTheOutputFolder) {
   const auto f = write_file(d / "s.toml", "kind = \"test-oscillator\"\n[osc]\nsteps = 50\n");
   Cli r = cli({"run", f, "--out", (d / "out").string(), "--no-plots", "--threads", "1"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("x_final_m"));
+  // The result table: what was run, the rows, where the outputs are.
+  EXPECT_THAT(r.out,
+              HasSubstr("test-oscillator\n  scenario   " + f + "\n  threads    1, wall time"));
+  EXPECT_THAT(r.out, HasSubstr("results\n  x at the end"));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex(" m\n  steps +50\n"));
+  EXPECT_THAT(r.out, HasSubstr("outputs in " + (d / "out").string() + "/\n"));
+  EXPECT_THAT(r.out, HasSubstr("timeseries.csv"));
+  EXPECT_THAT(r.out, HasSubstr("fields/spring.pvd (ParaView)"));
   auto s = summary(d / "out");
   EXPECT_EQ(s["status"], "ok");
   EXPECT_EQ(s["kind"], "test-oscillator");
@@ -128,8 +142,10 @@ TEST(Cli, RunWritesTheOutputFolder) {
 TEST(Cli, RunFromResolvedScenarioRepeatsTheRunExactly) {
   const fs::path d = tmp("repeat");
   const auto f = write_file(d / "s.toml", "kind = \"test-oscillator\"\n[osc]\nomega = 3.3\n");
-  ASSERT_EQ(cli({"run", f, "-o", (d / "a").string(), "--no-plots", "--set", "osc.dt=0.0123"}).code, 0);
-  Cli r = cli({"run", (d / "a" / "scenario.resolved.toml").string(), "-o", (d / "b").string(), "--no-plots"});
+  ASSERT_EQ(cli({"run", f, "-o", (d / "a").string(), "--no-plots", "--set", "osc.dt=0.0123"}).code,
+            0);
+  Cli r = cli({"run", (d / "a" / "scenario.resolved.toml").string(), "-o", (d / "b").string(),
+               "--no-plots"});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string a = slurp(d / "a" / "timeseries.csv"), b = slurp(d / "b" / "timeseries.csv");
   EXPECT_GT(a.size(), 1000u);
@@ -145,7 +161,8 @@ TEST(Cli, BadInputExitsTwoWithFileLineAndKey) {
   EXPECT_THAT(r.err, HasSubstr("flapsim: error: " + unknown + ":3: unknown key 'osc.omegaa'"));
   EXPECT_FALSE(fs::exists(d / "o1"));  // checked before anything is written
 
-  const auto type = write_file(d / "t.toml", "kind = \"test-oscillator\"\n[osc]\nsteps = \"many\"\n");
+  const auto type =
+      write_file(d / "t.toml", "kind = \"test-oscillator\"\n[osc]\nsteps = \"many\"\n");
   r = cli({"run", type, "-o", (d / "o2").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr(type + ":3: key 'osc.steps' must be an integer"));
@@ -187,7 +204,8 @@ TEST(Cli, ValidateJsonPrintsOneObjectPerCase) {
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["case"], "test-osc-validation");
   EXPECT_EQ(j["passed"], true);
-  EXPECT_LT(j["metrics"]["energy_drift"].get<double>(), j["reference"]["energy_drift_max"].get<double>());
+  EXPECT_LT(j["metrics"]["energy_drift"].get<double>(),
+            j["reference"]["energy_drift_max"].get<double>());
   EXPECT_GE(j["wall_s"].get<double>(), 0.0);
   // A case that fails its criterion exits 1 (dt too large for the bound).
   r = cli({"validate", "test-osc-validation", "--json", "-o", d.string(), "--set", "osc.dt=1.5"});
@@ -195,9 +213,42 @@ TEST(Cli, ValidateJsonPrintsOneObjectPerCase) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["passed"], false);
   r = cli({"validate", "no-such-case"});
   EXPECT_EQ(r.code, 2);
+  r = cli({"validate", "test-osc-validation", "-o", d.string(), "--set", "osc.nope=1"});
+  EXPECT_EQ(r.code, 2);
   r = cli({"validate", "--list"});
   EXPECT_THAT(r.out, HasSubstr("test-osc-validation"));
   EXPECT_THAT(r.out, ::testing::Not(HasSubstr("test-oscillator\t")));
+}
+
+TEST(Cli, ValidateTablePrintsOneBlockPerCaseWithTheFailedChecks) {
+  const fs::path d = tmp("validate-table");
+  Cli r = cli({"validate", "test-osc-validation", "-o", d.string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("PASS test-osc-validation  ("));
+  EXPECT_THAT(r.out, HasSubstr("    x at the end"));
+  EXPECT_THAT(r.out, HasSubstr("1 passed, 0 failed; outputs in " + d.string() + "/CASE/"));
+  r = cli({"validate", "test-osc-validation", "-o", d.string(), "-q", "--set", "osc.dt=1.5"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("FAIL test-osc-validation  ("));
+  EXPECT_THAT(r.out, HasSubstr("  failed: energy drift: "));
+  EXPECT_THAT(r.out, HasSubstr("0 passed, 1 failed"));
+  auto s = summary(d / "test-osc-validation");
+  EXPECT_EQ(s["validation"]["passed"], false);
+  EXPECT_EQ(s["validation"]["checks"][0]["name"], "energy drift");
+}
+
+TEST(Cli, RunOfAValidationKindThatFailsItsCheckCompletesWithExitZero) {
+  // `run` reports the verdict; only `validate` fails on it.
+  const fs::path d = tmp("run-verdict");
+  const auto f = write_file(d / "v.toml", "kind = \"test-osc-validation\"\n[osc]\ndt = 1.5\n");
+  Cli r = cli({"run", f, "-o", (d / "out").string(), "--no-plots", "-q"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("validation: FAIL (energy drift: "));
+  EXPECT_EQ(summary(d / "out")["status"], "ok");
+  EXPECT_EQ(summary(d / "out")["validation"]["passed"], false);
+  r = cli({"run", f, "-o", (d / "out2").string(), "--no-plots", "-q", "--set", "osc.dt=0.01"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("validation: PASS\n"));
 }
 
 TEST(Cli, HelpShowsExamples) {
@@ -206,8 +257,13 @@ TEST(Cli, HelpShowsExamples) {
   EXPECT_THAT(r.out, HasSubstr("Examples:"));
   r = cli({"run", "--help"});
   EXPECT_THAT(r.out, HasSubstr("flapsim run scenarios/default.toml"));
+  EXPECT_THAT(r.out, HasSubstr("Exit codes:\n  0  the run completed"));
+  EXPECT_THAT(r.out, HasSubstr("1  the run failed"));
+  EXPECT_THAT(r.out, HasSubstr("2  bad input"));
   r = cli({"validate", "--help"});
   EXPECT_THAT(r.out, HasSubstr("flapsim validate --all --json"));
+  EXPECT_THAT(r.out, HasSubstr("Exit codes:\n  0  every case passed\n  1  a case failed"));
+  EXPECT_THAT(r.out, HasSubstr("2  bad input"));
 }
 
 TEST(Cli, InfoNamesLibraries) {

@@ -116,9 +116,8 @@ TEST(Scenario, WrongTypeNamesKeyAndLine) {
   });
   EXPECT_THAT(m, HasSubstr("f.toml:5"));
   EXPECT_THAT(m, HasSubstr("'grid.n' must be an integer"));
-  const std::string m2 = msg_of([] {
-    parse_scenario("kind = \"schema-test\"\n[bird]\nmass = \"heavy\"\n", "f.toml");
-  });
+  const std::string m2 = msg_of(
+      [] { parse_scenario("kind = \"schema-test\"\n[bird]\nmass = \"heavy\"\n", "f.toml"); });
   EXPECT_THAT(m2, HasSubstr("f.toml:3"));
   EXPECT_THAT(m2, HasSubstr("'bird.mass' must be a number, got the string \"heavy\""));
   const std::string m3 = msg_of([] {
@@ -128,9 +127,8 @@ TEST(Scenario, WrongTypeNamesKeyAndLine) {
 }
 
 TEST(Scenario, OutOfRangeNamesKeyLineAndRange) {
-  const std::string m = msg_of([] {
-    parse_scenario("kind = \"schema-test\"\n[bird]\nmass = -1.2\n", "f.toml");
-  });
+  const std::string m =
+      msg_of([] { parse_scenario("kind = \"schema-test\"\n[bird]\nmass = -1.2\n", "f.toml"); });
   EXPECT_THAT(m, HasSubstr("f.toml:3"));
   EXPECT_THAT(m, HasSubstr("'bird.mass' = -1.2 is out of range: must be > 0 kg"));
   const std::string m2 = msg_of([] {

@@ -1,7 +1,7 @@
 # The flapsim command line. flapsim_app holds the CLI (so tests can drive it in-process);
 # the executable adds the registered scenario kinds (src/flapsim/cases, an object library).
 find_package(spdlog REQUIRED)
-flapsim_module(app SOURCES cli.cpp run.cpp info.cpp
+flapsim_module(app SOURCES cli.cpp run.cpp info.cpp result_table.cpp
   DEPS flapsim::scenario flapsim::io CLI11::CLI11 spdlog::spdlog OpenMP::OpenMP_CXX
        PkgConfig::FFTW)
 target_compile_definitions(flapsim_app PRIVATE

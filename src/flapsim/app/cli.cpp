@@ -1,14 +1,16 @@
 #include "flapsim/app/cli.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
+#include "flapsim/app/result_table.hpp"
 #include "flapsim/core/error.hpp"
 
 namespace flapsim::app {
@@ -18,13 +20,14 @@ namespace {
 constexpr const char* kMainFooter = R"(
 Examples:
   flapsim run scenarios/default.toml                  run the default scenario into out/
-  flapsim run scenarios/ibis_fixed.toml --out runs/a --set vpm.h=0.02 --threads 2
+  flapsim run scenarios/ibis_fixed.toml --out runs/a --set resolution.h=0.04 -j 2
   flapsim validate --list                             list the validation cases
   flapsim validate vortex-ring --json                 run one case, print its JSON record
   flapsim describe vortex-ring > ring.toml            a commented template of a scenario kind
   flapsim info                                        versions, build type, threads
 
-Exit codes: 0 ok, 1 a run or a validation case failed, 2 bad input.
+Exit codes: 0 ok (`run`: the run completed, whatever its validation verdict; `validate`: every
+case passed), 1 a run failed or (`validate`) a case failed its checks, 2 bad input.
 Outputs (run): OUT/summary.json, OUT/scenario.resolved.toml, OUT/timeseries.csv,
 OUT/fields/*.pvd (open in ParaView), OUT/plots/*.png.)";
 
@@ -35,15 +38,27 @@ Unknown keys, wrong types and out-of-range values are errors naming the file and
 
 Examples:
   flapsim run scenarios/default.toml
+  flapsim run scenarios/ibis_gait.toml -o out/gait --set gait.f=5 --threads 2
   flapsim run scenarios/validation/vortex-ring.toml --out out/ring --set ring.radius=0.5
   flapsim run out/ring/scenario.resolved.toml --out out/ring-again    # repeat a run exactly
 
 Writes OUT/scenario.resolved.toml first, OUT/summary.json ("status": "running" until the run
-ends, then "ok" or "failed" with the reason), the time series, fields and plots.)";
+ends, then "ok" or "failed" with the reason), the time series, fields and plots. At the end it
+prints a short table: what was run, the results (4 significant digits, with units; every
+number at full precision is in summary.json), the validation verdict of kinds that have one,
+and the output files.
+
+Exit codes:
+  0  the run completed (a validation kind's verdict, PASS or FAIL, is printed, not an error:
+     `flapsim validate` is the command that fails on it)
+  1  the run failed (NaN, blow-up, I/O); summary.json says "status": "failed" and why
+  2  bad input (file:line: problem); nothing is run)";
 
 constexpr const char* kValidateFooter = R"(
 Each case is a scenario kind with a reference (analytic or published) and a tolerance; it runs
-on its defaults (see `flapsim describe CASE`). The exit code is 0 only if every case passed.
+on its defaults (see `flapsim describe CASE`) into OUT/CASE/. For each case it prints
+PASS or FAIL with the wall time, the results (4 significant digits, with units) and the checks
+that failed; summary.json in the case's folder has every number at full precision.
 
 Examples:
   flapsim validate --list
@@ -51,8 +66,13 @@ Examples:
   flapsim validate --all --json > validation.jsonl
   flapsim validate vortex-ring --set ring.core=0.1 --out out/ring-check
 
---json prints one line per case:
-  {"case": NAME, "passed": bool, "metrics": {...}, "reference": {...}, "wall_s": x})";
+--json prints one line per case, and nothing else on stdout:
+  {"case": NAME, "passed": bool, "metrics": {...}, "reference": {...}, "wall_s": x}
+
+Exit codes:
+  0  every case passed
+  1  a case failed its checks, or its run failed
+  2  bad input (unknown case, bad --set); nothing is run)";
 
 void print_input_error(const std::exception& e) {
   std::cerr << "flapsim: error: " << e.what() << "\n";
@@ -69,17 +89,11 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets, RunOp
               << "/summary.json records \"status\": \"failed\"\n";
     return rep.exit_code;
   }
-  std::cout << "flapsim: " << sc.kind->name << " finished in " << rep.wall_s << " s -> "
-            << opt.out_dir << "/\n";
-  for (const auto& [k, v] : rep.result.headline.items()) std::cout << "  " << k << " = " << v.dump() << "\n";
-  if (sc.kind->validation) {
-    std::cout << "  validation: " << (rep.result.passed ? "PASSED" : "FAILED") << "\n";
-    for (const auto& [k, v] : rep.result.metrics.items())
-      std::cout << "    " << k << " = " << v.dump() << "\n";
-  }
-  std::cout << "  open " << opt.out_dir << "/fields/*.pvd in ParaView; plots in " << opt.out_dir
-            << "/plots/\n";
-  return rep.exit_code;
+  std::cout << run_table(
+      {sc.kind->name, file, sc.params.string("title"), resolve_threads(opt.threads), rep.wall_s,
+       opt.out_dir, sc.kind->validation},
+      rep.result);
+  return 0;  // the run completed: a failed acceptance check is reported, not an error
 }
 
 int cmd_validate(std::vector<std::string> cases, bool all, bool json, bool list,
@@ -99,32 +113,38 @@ int cmd_validate(std::vector<std::string> cases, bool all, bool json, bool list,
   std::vector<scenario::Scenario> scs;  // check every name and override before running any
   for (const auto& c : cases) {
     const scenario::Kind* k = scenario::find_kind(c);
-    if (!k || !k->validation) throw InputError("validate", "unknown validation case '" + c + "' (flapsim validate --list)");
+    if (!k || !k->validation)
+      throw InputError("validate", "unknown validation case '" + c + "' (flapsim validate --list)");
     scs.push_back(scenario::default_scenario(*k, sets));
   }
   const std::string base = opt.out_dir;
-  int failed = 0;
+  int failed = 0, code = 0;
   for (const auto& sc : scs) {
     opt.out_dir = base + "/" + sc.kind->name;
     RunReport rep = run_scenario(sc, opt);
     const bool passed = rep.status == "ok" && rep.result.passed;
     failed += passed ? 0 : 1;
+    code = std::max(code, passed ? 0 : rep.exit_code == 2 ? 2 : 1);
     if (json) {
-      nlohmann::json j{{"case", sc.kind->name},          {"passed", passed},
-                       {"metrics", rep.result.metrics}, {"reference", rep.result.reference},
+      nlohmann::json j{{"case", sc.kind->name},
+                       {"passed", passed},
+                       {"metrics", rep.result.metrics},
+                       {"reference", rep.result.reference},
                        {"wall_s", rep.wall_s}};
       if (rep.status != "ok") j["error"] = rep.reason;
       std::cout << j.dump() << std::endl;
     } else {
-      std::cout << (passed ? "PASS " : "FAIL ") << sc.kind->name << "  (" << rep.wall_s << " s)";
-      if (rep.status != "ok") std::cout << "  error: " << rep.reason;
-      std::cout << "\n";
-      for (const auto& [k, v] : rep.result.metrics.items())
-        std::cout << "    " << k << " = " << v.dump() << "\n";
+      std::cout << validate_block({sc.kind->name, "", sc.params.string("title"),
+                                   resolve_threads(opt.threads), rep.wall_s, opt.out_dir, true},
+                                  rep.result, passed, rep.status == "ok" ? "" : rep.reason)
+                << std::flush;
     }
   }
-  if (!json) std::cout << (scs.size() - failed) << " passed, " << failed << " failed\n";
-  return failed ? 1 : 0;
+  if (!json) {
+    std::cout << (scs.size() - failed) << " passed, " << failed << " failed; outputs in " << base
+              << "/CASE/ (summary.json: every result, full precision)\n";
+  }
+  return code;
 }
 
 int cmd_describe(const std::string& name) {
@@ -134,7 +154,9 @@ int cmd_describe(const std::string& name) {
     return 0;
   }
   const scenario::Kind* k = scenario::find_kind(name);
-  if (!k) throw InputError("describe", "unknown scenario kind '" + name + "' (flapsim describe lists them)");
+  if (!k)
+    throw InputError("describe",
+                     "unknown scenario kind '" + name + "' (flapsim describe lists them)");
   std::cout << scenario::describe_kind(*k);
   return 0;
 }
@@ -151,7 +173,8 @@ int cmd_export_mjcf(const std::string& file, const std::vector<std::string>& set
                     const std::string& out) {
   const scenario::Scenario sc = scenario::load_scenario(file, sets);
   if (!sc.kind->export_mjcf)
-    throw InputError(file, "scenario kind '" + sc.kind->name + "' holds no multibody model to export");
+    throw InputError(file,
+                     "scenario kind '" + sc.kind->name + "' holds no multibody model to export");
   const std::string xml = sc.kind->export_mjcf(sc.params);
   if (out.empty() || out == "-") {
     std::cout << xml;
@@ -167,9 +190,10 @@ int cmd_export_mjcf(const std::string& file, const std::vector<std::string>& set
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"flapsim: simulator of controlled flapping bird flight (multibody bird + vortex "
-               "particle-mesh flow with immersed lifting lines)",
-               "flapsim"};
+  CLI::App app{
+      "flapsim: simulator of controlled flapping bird flight (multibody bird + vortex "
+      "particle-mesh flow with immersed lifting lines)",
+      "flapsim"};
   app.footer(kMainFooter);
   app.require_subcommand(1);
   std::string log_level = "info";
@@ -195,7 +219,8 @@ int main(int argc, char** argv) {
   vopt.plots = false;
   std::vector<std::string> cases, vsets;
   bool all = false, json = false, list = false, vplots = false;
-  auto* val = app.add_subcommand("validate", "run built-in validation cases against their references");
+  auto* val =
+      app.add_subcommand("validate", "run built-in validation cases against their references");
   val->footer(kValidateFooter);
   val->add_option("cases", cases, "case names (flapsim validate --list)");
   val->add_flag("--all", all, "run every validation case");
@@ -210,9 +235,12 @@ int main(int argc, char** argv) {
   val->add_flag("-q,--quiet", vopt.quiet, "no progress line");
 
   std::string kind_name;
-  auto* desc = app.add_subcommand("describe", "print a commented scenario template of a kind (no argument: list kinds)");
+  auto* desc = app.add_subcommand(
+      "describe", "print a commented scenario template of a kind (no argument: list kinds)");
   desc->add_option("kind", kind_name, "scenario kind");
-  desc->footer("\nExample:\n  flapsim describe vortex-ring > my-ring.toml   # edit, then flapsim run my-ring.toml");
+  desc->footer(
+      "\nExample:\n  flapsim describe vortex-ring > my-ring.toml   # edit, then flapsim run "
+      "my-ring.toml");
 
   int info_threads = 0;
   auto* info = app.add_subcommand("info", "version, build type, library versions, threads");
@@ -223,15 +251,21 @@ int main(int argc, char** argv) {
   auto* chk = app.add_subcommand("check", "validate scenario files without running them");
   chk->add_option("scenarios", check_files, "scenario files (TOML)")->required();
   chk->add_option("--set", csets, "override a key");
-  chk->footer("\nExample:\n  flapsim check scenarios/*.toml   # exit 2 with file:line: problem at the first bad one");
+  chk->footer(
+      "\nExample:\n  flapsim check scenarios/*.toml   # exit 2 with file:line: problem at the "
+      "first bad one");
 
   std::string mjcf_file, mjcf_out;
   std::vector<std::string> msets;
-  auto* mj = app.add_subcommand("export-mjcf", "write the bird's rigid skeleton as a MuJoCo MJCF file");
-  mj->add_option("scenario", mjcf_file, "scenario file (TOML) of a kind with a multibody model")->required();
+  auto* mj =
+      app.add_subcommand("export-mjcf", "write the bird's rigid skeleton as a MuJoCo MJCF file");
+  mj->add_option("scenario", mjcf_file, "scenario file (TOML) of a kind with a multibody model")
+      ->required();
   mj->add_option("-o,--out", mjcf_out, "output file (default: stdout)");
   mj->add_option("--set", msets, "override a key");
-  mj->footer("\nExample:\n  flapsim export-mjcf scenarios/ibis_gait.toml -o ibis.xml   # then: simulate ibis.xml (MuJoCo)");
+  mj->footer(
+      "\nExample:\n  flapsim export-mjcf scenarios/ibis_gait.toml -o ibis.xml   # then: simulate "
+      "ibis.xml (MuJoCo)");
 
   try {
     app.parse(argc, argv);

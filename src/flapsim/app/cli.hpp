@@ -1,7 +1,8 @@
 // The flapsim command line: run, validate, describe, info, export-mjcf.
 //
-// Exit codes: 0 success (and all validation cases passed), 1 a run failed (NaN, blow-up, I/O)
-// or a validation case failed, 2 bad input ("flapsim: error: <file>:<line>: <what>").
+// Exit codes: 0 success (`run`: the run completed, its validation verdict is printed whether
+// PASS or FAIL; `validate`: every case passed), 1 a run failed (NaN, blow-up, I/O) or
+// (`validate`) a case failed its checks, 2 bad input ("flapsim: error: <file>:<line>: <what>").
 #pragma once
 
 #include <string>
@@ -16,19 +17,18 @@ int main(int argc, char** argv);
 
 struct RunOptions {
   std::string out_dir = "out";
-  int threads = 0;           ///< 0 = all cores
+  int threads = 0;  ///< 0 = all cores
   bool quiet = false;
-  bool plots = true;         ///< run tools/plot.py (and the kind's plot scripts) afterwards
-  bool quick = false;        ///< validate --quick
-  bool print_headline = true;
+  bool plots = true;   ///< run tools/plot.py (and the kind's plot scripts) afterwards
+  bool quick = false;  ///< validate --quick
 };
 
 struct RunReport {
-  int exit_code = 0;         ///< 0 ok, 1 failed, 2 bad input found while building models
+  int exit_code = 0;  ///< 0 ok, 1 failed, 2 bad input found while building models
   double wall_s = 0;
   scenario::Result result;
-  std::string status;        ///< "ok" or "failed"
-  std::string reason;        ///< why it failed
+  std::string status;  ///< "ok" or "failed"
+  std::string reason;  ///< why it failed
 };
 
 /// Runs a parsed scenario into opt.out_dir: writes scenario.resolved.toml, summary.json

@@ -103,11 +103,14 @@ RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
   s["wall_s"] = rep.wall_s;
   if (rep.status == "ok") {
     s["results"] = ctx.result.headline;
-    if (kind.validation)
+    if (kind.validation) {
       s["validation"] = {{"passed", ctx.result.passed},
                          {"metrics", ctx.result.metrics},
                          {"reference", ctx.result.reference}};
-    else if (!ctx.result.metrics.empty())
+      for (const auto& c : ctx.result.checks)
+        s["validation"]["checks"].push_back(
+            {{"name", c.name}, {"passed", c.passed}, {"detail", c.detail}});
+    } else if (!ctx.result.metrics.empty())
       s["metrics"] = ctx.result.metrics;
   }
   out.write_summary();
@@ -118,7 +121,6 @@ RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
     for (const auto& p : problems) spdlog::warn("{}", p);
     out.write_summary();
   }
-  if (rep.status == "ok" && kind.validation && !ctx.result.passed) rep.exit_code = 1;
   return rep;
 }
 

@@ -14,8 +14,9 @@
 //   }());
 //
 // The run function reads its parameters from Params (already validated against the schema),
-// writes outputs through ctx.out (io/output.hpp), reports progress through ctx.progress, and for
-// validation cases fills ctx.result (passed, metrics, reference). It throws InputError for
+// writes outputs through ctx.out (io/output.hpp), reports progress through ctx.progress, and
+// fills ctx.result (result.hpp): the headline results, the console table rows, and for
+// validation cases the verdict with its checks, metrics and reference. It throws InputError for
 // cross-key problems found while building models and RunError for failures during the run.
 #pragma once
 
@@ -25,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flapsim/scenario/result.hpp"
 #include "flapsim/scenario/schema.hpp"
 
 namespace flapsim::io {
@@ -34,28 +36,20 @@ class Progress;
 
 namespace flapsim::scenario {
 
-/// Outcome of a run: for validation cases, whether it passed and the numbers behind it.
-struct Result {
-  bool passed = true;           ///< validation verdict (true for plain simulations that finish)
-  nlohmann::json metrics = nlohmann::json::object();    ///< measured numbers
-  nlohmann::json reference = nlohmann::json::object();  ///< what they are compared with
-  nlohmann::json headline = nlohmann::json::object();   ///< results printed at the end of a run
-};
-
 /// What a run function gets besides its parameters.
 struct RunContext {
-  io::Output& out;          ///< output folder: summary, time series, VTK fields, plots
-  io::Progress& progress;   ///< progress line on stderr (silent when not a terminal / --quiet)
-  int threads = 1;          ///< OpenMP threads the run may use (already set globally)
-  bool quick = false;       ///< `flapsim validate --quick`: smallest resolutions only
-  Result result;            ///< filled by the run function
+  io::Output& out;         ///< output folder: summary, time series, VTK fields, plots
+  io::Progress& progress;  ///< progress line on stderr (silent when not a terminal / --quiet)
+  int threads = 1;         ///< OpenMP threads the run may use (already set globally)
+  bool quick = false;      ///< `flapsim validate --quick`: smallest resolutions only
+  Result result;           ///< filled by the run function
 };
 
 struct Kind {
-  std::string name;       ///< value of the top-level `kind` key, e.g. "vortex-ring"
-  std::string summary;    ///< one line, shown by `flapsim validate --list` and `run --help`
+  std::string name;         ///< value of the top-level `kind` key, e.g. "vortex-ring"
+  std::string summary;      ///< one line, shown by `flapsim validate --list` and `run --help`
   bool validation = false;  ///< a validation case: `flapsim validate NAME` runs it on defaults
-  Schema schema;          ///< the kind's keys (the common keys are added by the registry)
+  Schema schema;            ///< the kind's keys (the common keys are added by the registry)
   std::function<void(const Params&, RunContext&)> run;
   /// Optional: scripts in tools/ run as `/usr/bin/python3 tools/SCRIPT OUTDIR` after the run
   /// (tools/plot.py, the generic time-series plots, always runs).

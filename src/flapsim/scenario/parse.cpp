@@ -17,10 +17,14 @@ namespace {
 
 std::string type_name(const Key& k) {
   switch (k.type) {
-    case Type::Bool: return "a boolean (true/false)";
-    case Type::Int: return "an integer";
-    case Type::Double: return "a number";
-    case Type::String: return "a string";
+    case Type::Bool:
+      return "a boolean (true/false)";
+    case Type::Int:
+      return "an integer";
+    case Type::Double:
+      return "a number";
+    case Type::String:
+      return "a string";
     case Type::IntArray:
       return k.array_size > 0 ? "an array of " + std::to_string(k.array_size) + " integers"
                               : "an array of integers";
@@ -39,10 +43,14 @@ std::string node_desc(const toml::node& n) {
     os << "the string \"" << *n.value<std::string>() << "\"";
     return os.str();
   }
-  if (n.is_integer()) os << *n.value<std::int64_t>();
-  else if (n.is_floating_point()) os << *n.value<double>();
-  else if (n.is_boolean()) os << (*n.value<bool>() ? "true" : "false");
-  else os << "a date/time";
+  if (n.is_integer())
+    os << *n.value<std::int64_t>();
+  else if (n.is_floating_point())
+    os << *n.value<double>();
+  else if (n.is_boolean())
+    os << (*n.value<bool>() ? "true" : "false");
+  else
+    os << "a date/time";
   return os.str();
 }
 
@@ -67,8 +75,8 @@ std::string range_text(const Key& k) {
 void check_range(const Key& k, double x, const std::string& where) {
   const bool low = k.min_exclusive ? !(x > k.min) : !(x >= k.min);
   if (!std::isfinite(x) || low || x > k.max)
-    throw InputError(where, "key '" + k.path + "' = " + fmt_num(x) +
-                                " is out of range: must be " + range_text(k));
+    throw InputError(where, "key '" + k.path + "' = " + fmt_num(x) + " is out of range: must be " +
+                                range_text(k));
 }
 
 /// Levenshtein distance, for "did you mean" hints.
@@ -99,7 +107,8 @@ std::string nearest_key(const Schema& schema, const std::string& path) {
   std::string best;
   std::pair<std::size_t, std::size_t> best_d{4, 0};  // (distance ignoring case, with case)
   for (const Key& k : schema.keys()) {
-    const std::pair<std::size_t, std::size_t> dk{distance(p, lower(k.path)), distance(path, k.path)};
+    const std::pair<std::size_t, std::size_t> dk{distance(p, lower(k.path)),
+                                                 distance(path, k.path)};
     if (dk < best_d) best_d = dk, best = k.path;
   }
   return best;
@@ -108,16 +117,18 @@ std::string nearest_key(const Schema& schema, const std::string& path) {
 std::string unknown_key_message(const Schema& schema, const std::string& path) {
   const std::string best = nearest_key(schema, path);
   std::string msg = "unknown key '" + path + "'";
-  if (!best.empty()) msg += " (did you mean '" + best + "'?)";
-  else msg += " (`flapsim describe KIND` lists the keys)";
+  if (!best.empty())
+    msg += " (did you mean '" + best + "'?)";
+  else
+    msg += " (`flapsim describe KIND` lists the keys)";
   return msg;
 }
 
 /// Converts a TOML leaf to the key's type, checking type and range.
 Value to_value(const Key& k, const toml::node& n, const std::string& where) {
   auto wrong = [&]() {
-    return InputError(where, "key '" + k.path + "' must be " + type_name(k) + ", got " +
-                                 node_desc(n));
+    return InputError(where,
+                      "key '" + k.path + "' must be " + type_name(k) + ", got " + node_desc(n));
   };
   auto number = [&](const toml::node& e) -> double {
     if (e.is_integer()) return static_cast<double>(*e.value<std::int64_t>());
@@ -142,7 +153,8 @@ Value to_value(const Key& k, const toml::node& n, const std::string& where) {
     case Type::String: {
       if (!n.is_string()) throw wrong();
       std::string s = *n.value<std::string>();
-      if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), s) == k.choices.end()) {
+      if (!k.choices.empty() &&
+          std::find(k.choices.begin(), k.choices.end(), s) == k.choices.end()) {
         std::string list;
         for (const auto& c : k.choices) list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
         throw InputError(where, "key '" + k.path + "' = \"" + s + "\" is not one of " + list);
@@ -190,8 +202,8 @@ bool is_table_prefix(const Schema& schema, const std::string& path) {
 void walk(const Schema& schema, const toml::table& t, const std::string& prefix,
           const std::string& name, Params& params) {
   for (const auto& [key, node] : t) {
-    const std::string path = prefix.empty() ? std::string(key.str())
-                                            : prefix + "." + std::string(key.str());
+    const std::string path =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (prefix.empty() && path == "kind") continue;
     const std::string where = at(name, node);
     if (const Key* k = schema.find(path)) {
@@ -210,8 +222,7 @@ void walk(const Schema& schema, const toml::table& t, const std::string& prefix,
 void fill_defaults(const Schema& schema, Params& params, const std::string& name) {
   for (const Key& k : schema.keys()) {
     if (params.values().count(k.path)) continue;
-    if (!k.def)
-      throw InputError(name, "missing required key '" + k.path + "' (" + k.doc + ")");
+    if (!k.def) throw InputError(name, "missing required key '" + k.path + "' (" + k.doc + ")");
     params.set(k.path, *k.def, "default");
   }
 }
@@ -227,7 +238,8 @@ Scenario from_table(const toml::table& tbl, const std::string& name,
   if (!kind) {
     std::string list;
     for (const Kind* k : kinds()) list += (list.empty() ? "" : ", ") + k->name;
-    throw InputError(at(name, *kn), "unknown scenario kind '" + kind_name + "' (known: " + list + ")");
+    throw InputError(at(name, *kn),
+                     "unknown scenario kind '" + kind_name + "' (known: " + list + ")");
   }
   Scenario sc;
   sc.kind = kind;
@@ -251,8 +263,7 @@ Schema full_schema(const Kind& kind) {
 void apply_override(const Schema& schema, Params& params, const std::string& assignment) {
   const std::string where = "--set " + assignment;
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(where, "expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw InputError(where, "expected key.path=value");
   std::string path = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   path.erase(0, path.find_first_not_of(" \t"));
@@ -264,7 +275,8 @@ void apply_override(const Schema& schema, Params& params, const std::string& ass
     t = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
     if (k->type != Type::String)
-      throw InputError(where, "key '" + path + "' must be " + type_name(*k) + ", got '" + value + "'");
+      throw InputError(where,
+                       "key '" + path + "' must be " + type_name(*k) + ", got '" + value + "'");
     t = toml::table{{"v", value}};
   }
   const toml::node* n = t.get("v");
