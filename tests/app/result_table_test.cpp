@@ -138,6 +138,9 @@ TEST(CliTable, RunTableShowsWhatWasRunResultsVerdictAndExistingOutputs) {
   plain.headline = {{"x_final_m", 0.5}};
   EXPECT_THAT(app::run_table({"osc", "o.toml", "", 1, 0.5, d.string(), false}, plain),
               Not(HasSubstr("validation")));
+  plain.passed = false;  // a validation kind that reports no checks points to summary.json
+  EXPECT_THAT(app::run_table({"osc", "o.toml", "", 1, 0.5, d.string(), true}, plain),
+              HasSubstr("validation: FAIL (criteria and measured values: summary.json"));
   const std::string b =
       app::validate_block({"ibis-fixed", "", "", 2, 12.345, d.string(), true}, r, false, "");
   EXPECT_EQ(b,

@@ -82,14 +82,20 @@ std::vector<std::string> files_in(const fs::path& dir, const std::string& ext) {
   return out;
 }
 
-/// "fields/a.pvd, fields/b.pvd", at most `max` names, then "... (N in all)".
-std::string listing(const std::string& prefix, const std::vector<std::string>& names,
-                    std::size_t max) {
-  std::vector<std::string> shown;
-  for (std::size_t i = 0; i < names.size() && i < max; ++i) shown.push_back(prefix + names[i]);
-  std::string s = join(shown, ", ");
-  if (names.size() > max) s += ", ... (" + std::to_string(names.size()) + " in all)";
-  return s;
+/// "fields/a.pvd, fields/b.pvd (ParaView)" wrapped into lines of at most `width` characters;
+/// at most `max` names, then "... (N in all)".
+std::vector<std::string> listing(const std::string& prefix, const std::vector<std::string>& names,
+                                 std::size_t max, const std::string& suffix, std::size_t width) {
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < names.size() && i < max; ++i) items.push_back(prefix + names[i]);
+  if (names.size() > max) items.push_back("... (" + std::to_string(names.size()) + " in all)");
+  std::vector<std::string> lines{""};
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string item = items[i] + (i + 1 < items.size() ? "," : suffix);
+    if (!lines.back().empty() && lines.back().size() + 1 + item.size() > width) lines.push_back("");
+    lines.back().append(lines.back().empty() ? "" : " ").append(item);
+  }
+  return lines;
 }
 
 }  // namespace
@@ -188,12 +194,17 @@ std::vector<std::string> output_lines(const std::string& out_dir) {
     else if (f != "plots.log" && !ends_with(f, ".tmp"))
       top.push_back(f);
   }
+  constexpr std::size_t kWidth = 94;  // the lines are printed indented by 2
   std::vector<std::string> lines;
-  if (!top.empty()) lines.push_back(listing("", top, 8));
-  const auto pvd = files_in(dir / "fields", ".pvd");
-  if (!pvd.empty()) lines.push_back(listing("fields/", pvd, 6) + " (ParaView)");
-  const auto png = files_in(dir / "plots", ".png");
-  if (!png.empty()) lines.push_back(listing("plots/", png, 6));
+  auto add = [&](const std::string& prefix, const std::vector<std::string>& names,
+                 const std::string& suffix) {
+    if (names.empty()) return;
+    const auto l = listing(prefix, names, 12, suffix, kWidth);
+    lines.insert(lines.end(), l.begin(), l.end());
+  };
+  add("", top, "");
+  add("fields/", files_in(dir / "fields", ".pvd"), " (ParaView)");
+  add("plots/", files_in(dir / "plots", ".png"), "");
   return lines;
 }
 
@@ -208,7 +219,12 @@ std::string run_table(const RunInfo& run, const scenario::Result& result) {
     const auto nested = nested_keys(result.headline);
     if (!nested.empty()) s += "  (in summary.json only: " + join(nested, ", ") + ")\n";
   }
-  if (run.validation || !result.checks.empty()) s += "validation: " + verdict(result) + "\n";
+  if (run.validation || !result.checks.empty()) {
+    const std::string v = verdict(result);
+    s += "validation: " + v;
+    if (v == "FAIL") s += " (criteria and measured values: summary.json \"validation\")";
+    s += "\n";
+  }
   const auto outs = output_lines(run.out_dir);
   if (!outs.empty()) {
     s += "outputs in " + run.out_dir + (ends_with(run.out_dir, "/") ? "" : "/") + "\n";

@@ -4,15 +4,17 @@
 //
 //   ibis-gait "ibis_gait"
 //     scenario   scenarios/ibis_gait.toml
-//     threads    2, wall time 10.4 s
+//     threads    2, wall time 0.32 s
 //   results
-//     P_mean_last_period        0.8213 W
-//     tau_max_shoulder_sX        1.027 N m
-//   validation: FAIL (periodicity: needs >= 5 periods)
+//     P_mean_last_period             24.9 W
+//     coordinates                      42
+//     feather_settle_rate       9.844e-10 rad/s
+//     tau_max_sX                    2.327 N m
+//   validation: FAIL (periodicity: needs >= 5 periods)       (kinds with a verdict)
 //   outputs in out/
 //     summary.json (every result, full precision), scenario.resolved.toml, timeseries.csv
-//     fields/wing.pvd (ParaView)
-//     plots/forces.png
+//     fields/feathers.pvd, fields/skeleton.pvd (ParaView)
+//     plots/bird_snapshots.png, plots/bird_torques_power.png
 #pragma once
 
 #include <string>
