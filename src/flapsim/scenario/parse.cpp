@@ -1,9 +1,11 @@
 #include "flapsim/scenario/parse.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <toml++/toml.h>
 
@@ -15,10 +17,14 @@ namespace {
 
 std::string type_name(const Key& k) {
   switch (k.type) {
-    case Type::Bool: return "a boolean (true/false)";
-    case Type::Int: return "an integer";
-    case Type::Double: return "a number";
-    case Type::String: return "a string";
+    case Type::Bool:
+      return "a boolean (true/false)";
+    case Type::Int:
+      return "an integer";
+    case Type::Double:
+      return "a number";
+    case Type::String:
+      return "a string";
     case Type::IntArray:
       return k.array_size > 0 ? "an array of " + std::to_string(k.array_size) + " integers"
                               : "an array of integers";
@@ -37,10 +43,14 @@ std::string node_desc(const toml::node& n) {
     os << "the string \"" << *n.value<std::string>() << "\"";
     return os.str();
   }
-  if (n.is_integer()) os << *n.value<std::int64_t>();
-  else if (n.is_floating_point()) os << *n.value<double>();
-  else if (n.is_boolean()) os << (*n.value<bool>() ? "true" : "false");
-  else os << "a date/time";
+  if (n.is_integer())
+    os << *n.value<std::int64_t>();
+  else if (n.is_floating_point())
+    os << *n.value<double>();
+  else if (n.is_boolean())
+    os << (*n.value<bool>() ? "true" : "false");
+  else
+    os << "a date/time";
   return os.str();
 }
 
@@ -65,8 +75,8 @@ std::string range_text(const Key& k) {
 void check_range(const Key& k, double x, const std::string& where) {
   const bool low = k.min_exclusive ? !(x > k.min) : !(x >= k.min);
   if (!std::isfinite(x) || low || x > k.max)
-    throw InputError(where, "key '" + k.path + "' = " + fmt_num(x) +
-                                " is out of range: must be " + range_text(k));
+    throw InputError(where, "key '" + k.path + "' = " + fmt_num(x) + " is out of range: must be " +
+                                range_text(k));
 }
 
 /// Levenshtein distance, for "did you mean" hints.
@@ -85,24 +95,40 @@ std::size_t distance(const std::string& a, const std::string& b) {
   return d[b.size()];
 }
 
-std::string unknown_key_message(const Schema& schema, const std::string& path) {
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// The schema key a mistyped path most likely meant: one that differs only in letter case, else
+/// the nearest by edit distance ignoring case (ties: the nearest with case), within 3 edits.
+std::string nearest_key(const Schema& schema, const std::string& path) {
+  const std::string p = lower(path);
   std::string best;
-  std::size_t best_d = 4;
+  std::pair<std::size_t, std::size_t> best_d{4, 0};  // (distance ignoring case, with case)
   for (const Key& k : schema.keys()) {
-    std::size_t dk = distance(path, k.path);
+    const std::pair<std::size_t, std::size_t> dk{distance(p, lower(k.path)),
+                                                 distance(path, k.path)};
     if (dk < best_d) best_d = dk, best = k.path;
   }
+  return best;
+}
+
+std::string unknown_key_message(const Schema& schema, const std::string& path) {
+  const std::string best = nearest_key(schema, path);
   std::string msg = "unknown key '" + path + "'";
-  if (!best.empty()) msg += " (did you mean '" + best + "'?)";
-  else msg += " (`flapsim describe KIND` lists the keys)";
+  if (!best.empty())
+    msg += " (did you mean '" + best + "'?)";
+  else
+    msg += " (`flapsim describe KIND` lists the keys)";
   return msg;
 }
 
 /// Converts a TOML leaf to the key's type, checking type and range.
 Value to_value(const Key& k, const toml::node& n, const std::string& where) {
   auto wrong = [&]() {
-    return InputError(where, "key '" + k.path + "' must be " + type_name(k) + ", got " +
-                                 node_desc(n));
+    return InputError(where,
+                      "key '" + k.path + "' must be " + type_name(k) + ", got " + node_desc(n));
   };
   auto number = [&](const toml::node& e) -> double {
     if (e.is_integer()) return static_cast<double>(*e.value<std::int64_t>());
@@ -127,7 +153,8 @@ Value to_value(const Key& k, const toml::node& n, const std::string& where) {
     case Type::String: {
       if (!n.is_string()) throw wrong();
       std::string s = *n.value<std::string>();
-      if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), s) == k.choices.end()) {
+      if (!k.choices.empty() &&
+          std::find(k.choices.begin(), k.choices.end(), s) == k.choices.end()) {
         std::string list;
         for (const auto& c : k.choices) list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
         throw InputError(where, "key '" + k.path + "' = \"" + s + "\" is not one of " + list);
@@ -175,8 +202,8 @@ bool is_table_prefix(const Schema& schema, const std::string& path) {
 void walk(const Schema& schema, const toml::table& t, const std::string& prefix,
           const std::string& name, Params& params) {
   for (const auto& [key, node] : t) {
-    const std::string path = prefix.empty() ? std::string(key.str())
-                                            : prefix + "." + std::string(key.str());
+    const std::string path =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (prefix.empty() && path == "kind") continue;
     const std::string where = at(name, node);
     if (const Key* k = schema.find(path)) {
@@ -195,8 +222,7 @@ void walk(const Schema& schema, const toml::table& t, const std::string& prefix,
 void fill_defaults(const Schema& schema, Params& params, const std::string& name) {
   for (const Key& k : schema.keys()) {
     if (params.values().count(k.path)) continue;
-    if (!k.def)
-      throw InputError(name, "missing required key '" + k.path + "' (" + k.doc + ")");
+    if (!k.def) throw InputError(name, "missing required key '" + k.path + "' (" + k.doc + ")");
     params.set(k.path, *k.def, "default");
   }
 }
@@ -212,7 +238,8 @@ Scenario from_table(const toml::table& tbl, const std::string& name,
   if (!kind) {
     std::string list;
     for (const Kind* k : kinds()) list += (list.empty() ? "" : ", ") + k->name;
-    throw InputError(at(name, *kn), "unknown scenario kind '" + kind_name + "' (known: " + list + ")");
+    throw InputError(at(name, *kn),
+                     "unknown scenario kind '" + kind_name + "' (known: " + list + ")");
   }
   Scenario sc;
   sc.kind = kind;
@@ -236,8 +263,7 @@ Schema full_schema(const Kind& kind) {
 void apply_override(const Schema& schema, Params& params, const std::string& assignment) {
   const std::string where = "--set " + assignment;
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(where, "expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw InputError(where, "expected key.path=value");
   std::string path = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   path.erase(0, path.find_first_not_of(" \t"));
@@ -249,7 +275,8 @@ void apply_override(const Schema& schema, Params& params, const std::string& ass
     t = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
     if (k->type != Type::String)
-      throw InputError(where, "key '" + path + "' must be " + type_name(*k) + ", got '" + value + "'");
+      throw InputError(where,
+                       "key '" + path + "' must be " + type_name(*k) + ", got '" + value + "'");
     t = toml::table{{"v", value}};
   }
   const toml::node* n = t.get("v");
