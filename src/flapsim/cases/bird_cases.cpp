@@ -82,9 +82,9 @@ FLAPSIM_REGISTER_KIND(multibody_momentum, [] {
                 "max relative drift of linear and angular momentum");
   k.run = [](const Params& p, scenario::RunContext& ctx) {
     const int spp = static_cast<int>(p.integer("time.steps_per_period"));
-    const validation::MomentumReport r =
-        validation::momentum_check(anatomy_from(p), gait_from(p), p.boolean("feathers.enabled"),
-                           static_cast<int>(p.integer("time.periods")), ctx.quick ? spp / 2 : spp);
+    const validation::MomentumReport r = validation::momentum_check(
+        anatomy_from(p), gait_from(p), p.boolean("feathers.enabled"),
+        static_cast<int>(p.integer("time.periods")), ctx.quick ? spp / 2 : spp);
     const double tol = p.real("check.tolerance");
     auto& mt = ctx.result.metrics;
     mt["linear_momentum_drift_rel"] = r.rel_linear();

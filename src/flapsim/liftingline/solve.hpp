@@ -2,7 +2,8 @@
 // Kutta-Joukowski with the polar, forces, and the bound and shed vorticity handed to the flow
 // solver as particles. Several lines share one flow.
 //
-// Per step (the caller owns the flow solver; docs/liftingline.md "Using it"; e.g. validation/wing_run.cpp):
+// Per step (the caller owns the flow solver; docs/liftingline.md "Using it"; e.g.
+// validation/wing_run.cpp):
 //   1. set line.geometry of every line (points may differ from the last step in every way);
 //   2. sample the flow at every point: free stream + FREE (wake) vorticity only, not the
 //      bound vorticity of the lines (u_flow, m/s, frame D);
