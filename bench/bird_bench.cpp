@@ -5,7 +5,7 @@
 //  - Whole: with the feathers, 42 coordinates (+ 2 x 6 feathers x 2 massless rotations) and 13
 //    tendons, one aerodynamic-like load per feather (as the coupling will apply).
 // Anchor: MuJoCo 2.2.2 mj_forward on the same 18-coordinate tree ~5 µs on this machine class.
-// Targets: Rigid <= 5 µs, Whole <= 10 µs (docs/performance/bird.md).
+// Targets: Rigid <= 5 µs, Whole <= 10 µs (docs/PERFORMANCE.md, "Bird").
 #include <benchmark/benchmark.h>
 
 #include "flapsim/bird/bird.hpp"

@@ -5,7 +5,8 @@
 //                       and bound particles + end_step, from a started state restored each time;
 //   BM_LineSampling:    the wake-only velocity at the points (the solver's M2P gather);
 //   BM_LineFeed:        add_particles (shed) + set_bound_vorticity (bound, spread on the grid).
-// Their sum over BM_VpmStepWithWing is the issue-5 figure (docs/performance/liftingline.md).
+// Their sum over BM_VpmStepWithWing is the line's share of a step (target < 5 %,
+// docs/PERFORMANCE.md, "Lifting line").
 #include <benchmark/benchmark.h>
 
 #include <memory>

@@ -1,2 +1,2 @@
-# Vortex particle-mesh solver (issue 4): one full RK3 step against three Poisson solves.
+# Vortex particle-mesh solver: one full RK3 step against three Poisson solves.
 flapsim_bench(vpm_bench SOURCES ${CMAKE_CURRENT_LIST_DIR}/vpm_bench.cpp LIBS flapsim::vpm)

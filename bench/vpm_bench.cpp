@@ -1,4 +1,4 @@
-// Benchmark of the VPM solver (issue 4): wall time of one full RK3 step (3 stages: P2M, Poisson
+// Benchmark of the VPM solver: wall time of one full RK3 step (3 stages: P2M, Poisson
 // velocity solve, stretching/diffusion, M2P, update; then remeshing and the solve of the new
 // wake) against its baseline, one 3-component unbounded Poisson velocity solve, on 64^3 and
 // 128^3 grids holding vorticity everywhere, 1 and 2 threads. Reported: time per grid point and
@@ -15,7 +15,7 @@
 // The step is measured in the steady regime (the previous step's final solve is reused by the
 // next first stage, as in a run), after warm-up steps; the small dt keeps the state close to
 // the initial one. Reprojection (every 20 steps) is switched off so that every iteration does
-// the same work; its cost is three extra solves every 20 steps (docs/performance/vpm.md).
+// the same work; its cost is three extra solves every 20 steps (docs/PERFORMANCE.md, "VPM").
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -141,7 +141,7 @@ void BM_Rk3Step(benchmark::State& state) {
   set_counters(state, n);
 }
 
-// The parts of a step, each on its own (for the breakdown in docs/performance/vpm.md): the
+// The parts of a step, each on its own (for the breakdown in docs/PERFORMANCE.md, "VPM"): the
 // particles of a warm solver displaced by a fraction of a cell, as at an RK stage.
 enum class Part { P2M, M2P6, Stretching };
 

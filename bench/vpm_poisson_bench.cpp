@@ -5,7 +5,7 @@
 // (getrusage), and the relative L2/max velocity errors on the compact C-infinity bump of
 // validation/poisson_fields.hpp (the accuracy of that run).
 //
-//   ./vpm_poisson_bench --benchmark_filter=Velocity   (docs/performance/vpm_poisson.md)
+//   ./vpm_poisson_bench --benchmark_filter=Velocity   (docs/PERFORMANCE.md, "VPM")
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 

@@ -30,7 +30,8 @@ exe=${1:-build/release/flapsim}
 echo "gen_docs: wrote docs/scenarios.md"
 
 # The docs describe the software as it is: words about how it was written belong in git log.
-if grep -rniE 'session [0-9]|\blead\b|helper|issue [0-9]|work period' docs README.md; then
+# (The bracketed letters keep this line itself out of the pattern's matches.)
+if grep -rniE 'sessio[n] [0-9]|\blea[d]\b|helpe[r]|issu[e] [0-9]|work perio[d]' docs README.md; then
   echo "gen_docs: the lines above tell how the software was written (history belongs in git log)" >&2
   exit 1
 fi

@@ -1,5 +1,5 @@
-// Sign conventions of the coupled wing and the quasi-steady angle of attack (issue 6, power
-// investigation; docs/coupling.md "Angle of attack"). On the real ibis, kinematics only (no
+// Sign conventions of the coupled wing and the quasi-steady angle of attack (docs/coupling.md,
+// "The figure-6 gait at 15 m/s: angle of attack and power"). On the real ibis, kinematics only (no
 // flow): the lifting lines of two poses dt apart, their finite-difference velocities, and the
 // angle of attack the lifting line would see without induced velocity,
 //   alpha_qs = atan2(v_perp . e_up, v_perp . e_chord),  v_perp = (u_inf - v) minus its e_line part

@@ -48,7 +48,7 @@ TEST(EllipticWing, CoarsePrescribedWakeIsNearPrandtl) {
   const Steady s = elliptic(AR, 16, 1.0 / 32, 4);
   const double cl = 2 * kPi * a / (1 + 2 / AR), cdi = cl * cl / (kPi * AR);
   // Coarse (h = b/32, core delta = 2h, 4 spans of wake). The error is first order in delta/b
-  // (measured +0.32 delta/b on C_L and -1.05 delta/b on C_Di: docs/validation/liftingline.md),
+  // (measured +0.32 delta/b on C_L and -1.05 delta/b on C_Di: docs/VALIDATION.md, "Lifting line"),
   // i.e. +2 % and -6.6 % here; the bounds 3 % and 10 % leave room for the short wake (4 spans:
   // 0.3 %) but fail for a wrong lift slope or a missing factor in the downwash. The validation
   // case `elliptic-wing` applies its tolerance.* keys at the fine resolution (h = b/96).

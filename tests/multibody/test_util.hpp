@@ -1,4 +1,4 @@
-// Helpers for the multibody tests.
+// Small functions shared by the multibody tests.
 #pragma once
 
 #include <cstdio>

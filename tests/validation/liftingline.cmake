@@ -1,6 +1,6 @@
 # Validation cases of the immersed lifting line (src/flapsim/validation/wing_*.hpp). The default
 # cases use the prescribed wake (fast, in `make test`); the *-vpm cases immerse the line in the
-# VPM flow and are long (docs/validation/liftingline.md: measured run times).
+# VPM flow and are long (docs/VALIDATION.md, "Lifting line").
 flapsim_validation(elliptic-wing TIMEOUT 600)
 flapsim_validation(ll-remap TIMEOUT 300)
 flapsim_validation(impulsive-start TIMEOUT 300)

@@ -1,2 +1,2 @@
-# Validation cases of src/flapsim/polar (issue 5).
+# Validation cases of src/flapsim/polar.
 flapsim_validation(polar TIMEOUT 120)

@@ -1,4 +1,4 @@
-# Validation cases of src/flapsim/vpm (issue 4). The vortex ring and the high-Re ring repeat
+# Validation cases of src/flapsim/vpm. The vortex ring and the high-Re ring repeat
 # the GoogleTests of tests/vpm through the CLI; they are the longest and are labelled long.
 flapsim_validation(reprojection TIMEOUT 300)
 flapsim_validation(diffusion TIMEOUT 600)

@@ -9,7 +9,7 @@ using namespace flapsim::validation;
 
 TEST(HighReRing, FilterRegularisationKeepsItBounded) {
   HighReCase c;
-  c.base.regularisation = flapsim::vpm::Regularisation::Filter;  // docs/validation/vpm.md
+  c.base.regularisation = flapsim::vpm::Regularisation::Filter;  // docs/VALIDATION.md, "VPM"
   c.base.filter_sigma = 0.25;
   c.base.filter_interval = 1;
   const HighReResult r = run_high_re_ring(c);

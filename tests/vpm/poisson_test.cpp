@@ -204,7 +204,7 @@ TEST(PoissonSolver, RejectsMisSizedFields) {
 
 // Acceptance (poisson-blob): the fully unbounded solve of the compact C-infinity bump converges
 // at the kernel's order between N = 64 and 128 (L2 of the velocity and of psi), as the case
-// requires (validation::required_order). Measured: docs/validation/vpm_poisson.md.
+// requires (validation::required_order). Measured: docs/VALIDATION.md, "VPM".
 TEST(PoissonSolver, BlobConvergesAtTheKernelOrder) {
   const auto studies = convergence_studies(
       StudyField::BumpBlob,

@@ -21,7 +21,7 @@ TEST(VortexRing, TranslatesAtSaffmansSpeed) {
   RecordProperty("rel_error", std::to_string(r.rel_error));
   // The thin-core formula itself omits O((a/R)^2) terms, about -1% at a/R = 0.2 (Fukumoto &
   // Moffatt 2000); the rest is resolution: -1.4% at a/h = 3.7, -2.6% at a/h = 2.7
-  // (docs/validation/vpm.md).
+  // (docs/VALIDATION.md, "VPM").
   EXPECT_LT(std::fabs(r.rel_error), c.speed_tolerance)
       << "measured " << r.speed_measured << " ref " << r.speed_reference;
   EXPECT_GT(r.steps * c.dt * r.speed_reference, c.R);  // at least one radius of travel

@@ -28,7 +28,7 @@ void build_wing(const AnatomySpec& a, const BirdSpec& spec, int side, int body,
   const std::string pre = side == 0 ? "right." : "left.";
   w.sign_y = sy;
   // Shoulder joint frame: on the body at the shoulder; for the left wing turned by π about Y
-  // (X → −X, Z → −Z), which mirrors the X and Z joint axes (docs/bird.md "Left wing").
+  // (X → −X, Z → −Z), which mirrors the X and Z joint axes (docs/bird.md, "Tree and coordinates").
   const Vec3 shoulder(a.shoulder_B.x(), sy * a.shoulder_B.y(), a.shoulder_B.z());
   const Mat3 R0 = side == 0 ? Mat3::Identity() : Mat3(Vec3(-1.0, 1.0, -1.0).asDiagonal());
   const Vec3 along(0.0, sy, 0.0);  // bone axis, bone-frame components

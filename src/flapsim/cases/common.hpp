@@ -1,4 +1,4 @@
-// Small helpers shared by the scenario kinds in this folder.
+// Small functions shared by the scenario kinds in this folder: data-file look-up, comma lists.
 #pragma once
 
 #include <string>

@@ -21,7 +21,7 @@
 //                  same as on the whole grid) and pushes the sum to each box's
 //                  ControlVolumeForce.
 // Cost per step: one vector Poisson solve on the sub-grid (a fraction of the flow grid), the
-// P2M of a step's particles and the box integrals (docs/performance/wake.md).
+// P2M of a step's particles and the box integrals (docs/PERFORMANCE.md, "Coupling").
 #pragma once
 
 #include <memory>
