@@ -7,7 +7,7 @@
 // compares extract_lifting_line with tangent_baseline = 0 (neighbours' secant, the literal
 // definition) and 1 (one chord, the default): failures per N over the 72 test poses, and the
 // differences between the two lines where both converge.
-// Usage: appendix_c_study [omega] [sweeps]
+// Usage: geometry_appendix_c_study [omega] [sweeps]   (built in build/<preset>/studies/)
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
