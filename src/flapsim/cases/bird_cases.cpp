@@ -42,6 +42,14 @@ void run_ibis_gait(const Params& p, scenario::RunContext& ctx) {
   // Energy balance over a period of a periodic motion: the mean joint power equals the power
   // the feather dampers dissipate (body fixed: T and all potentials return to their values).
   ctx.result.metrics["power_balance_W"] = r.P_mean_W - r.P_dissipated_W;
+  auto& R = ctx.result;
+  R.add_row("joint power, last period", r.P_mean_W, "W", "mean (eq. 7), both wings");
+  R.add_row("dissipated by the feathers", r.P_dissipated_W, "W",
+            "equals the joint power for a periodic motion");
+  for (int j = 0; j < fb::kWingJoints; ++j)
+    R.add_row(std::string("max |tau_") + fb::wing_joint_name(j) + "|", r.tau_max_Nm[j], "N m",
+              j == 0 ? "right wing, last period" : "");
+  R.add_row("coordinates", std::to_string(r.coordinates));
 }
 
 std::string export_gait_mjcf(const Params& p) {

@@ -7,6 +7,7 @@
 // up positive).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -151,6 +152,36 @@ nlohmann::json times_json(const cp::RunResult& o) {
             {"vpm_step", t.vpm_step}}}};
 }
 
+template <typename... A>
+std::string fmt(const char* f, A... a) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, a...);
+  return buf;
+}
+
+/// The console table: the period means of the last period against what they balance.
+void table(const cp::RunResult& a, double weight, double q, scenario::Result& R) {
+  const cp::PeriodMean& L = a.periods.back();
+  R.add_row("lift -F_Z, last period", -L.FZ, "N", fmt("weight %.4g N", weight));
+  R.add_row("thrust F_X, last period", L.FX, "N", fmt("body drag %.3g N (eq. 5)", a.body_drag));
+  R.add_row("pitching moment M_Y", L.MY, "N m", "about the CoG, nose up > 0");
+  R.add_row("mechanical power", L.P, "W", "both wings' joints");
+  R.add_row("C_Z", L.FZ / (q * a.S), "", fmt("q S, S = %.4g m^2 (both wings)", a.S));
+  R.add_row("C_X", L.FX / (q * a.S), "");
+  R.add_row("C_M", L.MY / (q * a.S * a.cbar), "", fmt("q S c-bar, c-bar = %.4g m", a.cbar));
+  if (a.has_cv && a.cv.periods.size() >= a.periods.size()) {
+    const cp::CvPeriodMean& C = a.cv.periods[a.periods.size() - 1];
+    R.add_row("control volume F_X (eq. 17)", C.F.x(), "N",
+              fmt("lines' profile drag %.3g N has no wake signature", C.D_profile.x()));
+    R.add_row("control volume F_Z (eq. 17)", C.F.z(), "N", fmt("lines %.4g N", L.FZ));
+  }
+  R.add_row("grid", std::to_string(a.grid_nodes) + " nodes",
+            std::to_string(a.steps_per_period) + " steps per period");
+  R.add_row("circulation solves",
+            a.health.all_converged ? std::string("all converged")
+                                   : std::to_string(a.health.unconverged_steps) + " unconverged");
+}
+
 const char* status_name(cp::Status s) {
   return s == cp::Status::ok ? "ok" : s == cp::Status::tumbled ? "tumbled" : "left_domain";
 }
@@ -187,7 +218,8 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   M["extraction_baseline_switches"] = hl.baseline_switches;
   if (a.has_cv) M["control_volume"] = cv_json(a);
   if (a.periods.empty()) {
-    ctx.result.passed = false;
+    ctx.result.check("run completed", false,
+                     a.status_detail.empty() ? "no whole period" : a.status_detail);
     return;
   }
   const cp::PeriodMean& L = a.periods.back();
@@ -215,8 +247,17 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   M["periodicity_rel"] = c.periodicity_rel;
   M["lift_peak_phase_t_over_T"] = c.lift_peak_phase;
   M["FX_mean_downstroke_N"] = c.FX_mean_downstroke;
-  bool ok = c.passed;
-  std::vector<std::string> failed = c.failed;
+  auto& R = ctx.result;
+  R.check("run completed", c.completed, a.status_detail);
+  R.check("periodicity", c.periodic,
+          c.enough_periods ? fmt("%.2g of |F| between the last two periods (< %g)",
+                                 c.periodicity_rel, tol.periodic)
+                           : std::string("needs >= 5 periods"));
+  R.check("lift peak at mid-downstroke", c.lift_peak,
+          fmt("t/T = %+.3f (|.| < %g)", c.lift_peak_phase, tol.peak_phase));
+  R.check("thrust in the downstroke", c.thrust,
+          fmt("mean F_X %.3g N over the downstroke (> 0)", c.FX_mean_downstroke));
+  table(a, weight, q, R);
   if (p.boolean("validation.refined_run") && a.status == cp::Status::ok) {
     const double f = p.real("validation.refine_factor");
     cp::RunSpec fine = spec;
@@ -228,17 +269,17 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
     M["refined"] = {{"h_m", fine.resolution.h}, {"times", times_json(b)}};
     if (!b.periods.empty()) {
       const cp::PeriodMean& B = b.periods.back();
-      auto& R = M["refined"];
-      R["period_means"] = periods_json(b);
-      R["FX_mean_N"] = B.FX;
-      R["FZ_mean_N"] = B.FZ;
-      R["MY_mean_Nm"] = B.MY;
-      R["P_mean_W"] = B.P;
-      R["polar_extended_points"] = b.health.polar_extended;
-      if (b.has_cv) R["control_volume"] = cv_json(b);
-      R["newton_unconverged_steps"] = b.health.unconverged_steps;
+      auto& F = M["refined"];
+      F["period_means"] = periods_json(b);
+      F["FX_mean_N"] = B.FX;
+      F["FZ_mean_N"] = B.FZ;
+      F["MY_mean_Nm"] = B.MY;
+      F["P_mean_W"] = B.P;
+      F["polar_extended_points"] = b.health.polar_extended;
+      if (b.has_cv) F["control_volume"] = cv_json(b);
+      F["newton_unconverged_steps"] = b.health.unconverged_steps;
       if (b.periods.size() >= 2)
-        R["periodicity_rel"] = val::relative_difference(B, b.periods[b.periods.size() - 2]);
+        F["periodicity_rel"] = val::relative_difference(B, b.periods[b.periods.size() - 2]);
       const val::ResolutionChecks rc = val::check_resolution(a, b, tol);
       M["resolution_rel"] = rc.force;
       M["resolution_rel_FX"] = rc.FX;
@@ -246,14 +287,14 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
       M["resolution_rel_MY"] = rc.MY;
       M["resolution_rel_P"] = rc.P;
       M["resolution_passed"] = rc.passed;
-      ok = ok && rc.passed;
-      if (!rc.passed) failed.push_back("resolution");
+      R.check("resolution", rc.passed,
+              fmt("h vs h/%g: F_X %.2g, F_Z %.2g, M_Y %.2g (each < %g)", f, rc.FX, rc.FZ, rc.MY,
+                  tol.resolution));
+      R.add_row("F_X at h/" + fmt("%g", f), B.FX, "N", fmt("%+.2g relative to h", rc.FX));
     } else {
-      ok = false;
-      failed.push_back("refined run completed no period");
+      R.check("resolution", false, "the refined run completed no period");
     }
   }
-  if (!failed.empty()) M["failed_checks"] = failed;
   ctx.result.reference = {
       {"weight_N", weight},
       {"body_drag_N", "0.369 (eq. 5 at 15 m/s)"},
@@ -261,7 +302,6 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
       {"lift_peak_phase_t_over_T", "|.| < tolerance.peak_phase (0 = mid-downstroke)"},
       {"FX_mean_downstroke_N", "> 0 (thrust in the downstroke, section 5.1)"},
       {"resolution_rel_FX", "< tolerance.resolution, h vs h / refine_factor (also _FZ, _MY)"}};
-  ctx.result.passed = ok;
 }
 
 }  // namespace

@@ -29,16 +29,11 @@ FlappingChecks check_flapping(const coupling::RunResult& a, const FlappingTolera
   if (ph_peak >= 0.5) ph_peak -= 1.0;
   c.lift_peak_phase = ph_peak;
   c.FX_mean_downstroke = n_down ? fx_down / n_down : 0.0;
-  const bool ran = a.status == coupling::Status::ok && P.size() >= 2;
-  auto need = [&](bool ok, const char* what) {
-    if (!ok) c.failed.push_back(what);
-    return ok;
-  };
-  c.passed = need(ran, "run completed with >= 2 periods");
-  c.passed = need(c.enough_periods, "periodicity needs >= 5 periods") && c.passed;
-  c.passed = need(c.periodicity_rel < tol.periodic, "periodicity") && c.passed;
-  c.passed = need(std::abs(ph_peak) < tol.peak_phase, "lift peak at mid-downstroke") && c.passed;
-  c.passed = need(n_down && fx_down > 0, "thrust in the downstroke") && c.passed;
+  c.completed = a.status == coupling::Status::ok;
+  c.periodic = c.enough_periods && c.periodicity_rel < tol.periodic;
+  c.lift_peak = std::abs(ph_peak) < tol.peak_phase;
+  c.thrust = n_down > 0 && fx_down > 0;
+  c.passed = c.completed && c.periodic && c.lift_peak && c.thrust;
   return c;
 }
 

@@ -28,9 +28,10 @@ struct FlappingChecks {
   double periodicity_rel = 1e300;  ///< last two periods
   double lift_peak_phase = 1.0;    ///< t/T of the last period's lift peak, in [-0.5, 0.5)
   double FX_mean_downstroke = 0;   ///< N
+  bool completed = false;          ///< the run ended ok (not tumbled, not out of the grid)
   bool enough_periods = false;     ///< >= 5 periods ran (2 to compare, 3 to settle)
-  bool passed = false;
-  std::vector<std::string> failed;  ///< names of the failed checks
+  bool periodic = false, lift_peak = false, thrust = false;  ///< the criteria
+  bool passed = false;                                       ///< all of them
 };
 FlappingChecks check_flapping(const coupling::RunResult& a, const FlappingTolerances& tol);
 
