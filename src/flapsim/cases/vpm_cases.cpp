@@ -15,6 +15,7 @@
 #include <cmath>
 #include <string>
 
+#include "flapsim/core/air.hpp"
 #include "flapsim/io/output.hpp"
 #include "flapsim/scenario/kind.hpp"
 #include "flapsim/validation/diffusion.hpp"
@@ -271,7 +272,8 @@ scenario::Kind high_re_kind() {
   k.schema.real("ring.reynolds", 2e5, Schema::positive(), "", "Gamma / nu");
   k.schema.real("ring.perturbation", 0.02, Schema::nonneg(), "",
                 "relative core-radius perturbation, modes 2..7");
-  k.schema.real("flow.viscosity", 1.48e-5, Schema::positive(), "m2/s", "kinematic viscosity (air)");
+  k.schema.real("flow.viscosity", kAirViscosity, Schema::positive(), "m2/s",
+                "kinematic viscosity (air)");
   k.schema.real("time.turnovers", 8.0, Schema::positive(), "",
                 "duration in core turnover times 4 pi/omega_0");
   k.schema.real("time.dt", 0.0, Schema::nonneg(), "s", "time step (0: 0.6/omega_0)");

@@ -22,9 +22,6 @@ CouplingOptions apply(const CouplingOptions& model, const Resolution& r, const D
   o.dt = T / spp;
   o.mb_substeps = static_cast<int>(std::ceil(o.dt / r.mb_dt_max - 1e-9));
   o.line_points = r.line_points;
-  o.line.spacing = h;
-  o.line.delta = r.core_over_h * h;
-  o.line.particle_volume = h * h * h;
   // Grid: the body at the origin; the bird, wake_periods of wake and the outflow zone behind.
   const double back = d.wake_periods * o.U0 * T + d.outflow_length + d.bird_behind;
   o.vpm.grid.h = h;
@@ -32,7 +29,7 @@ CouplingOptions apply(const CouplingOptions& model, const Resolution& r, const D
   o.vpm.grid.n = {static_cast<int>(std::ceil((back + d.front) / h)) + 1,
                   static_cast<int>(std::ceil(2 * d.half_width / h)) + 1,
                   static_cast<int>(std::ceil(2 * d.half_height / h)) + 1};
-  o.vpm.eps_over_h = r.core_over_h;
+  o.vpm.eps_over_h = r.core_over_h;  // CoupledBird gives the lines the grid's h and core
   o.vpm.outflow.enabled = true;
   o.vpm.outflow.length = d.outflow_length;
   // The zone damps the wake over the time the free stream takes to cross a quarter of it.

@@ -2,8 +2,9 @@
 //
 // One grid spacing h is the resolution of the whole coupled model: the VPM grid spacing, the
 // lifting line's shedding spacing (panels of about h), its Biot-Savart core and the flow's
-// smoothing (core_over_h x h), and the volume of a shed particle (h^3). apply() hands h to all
-// of them, so they cannot disagree.
+// smoothing (core_over_h x h), and the volume of a shed particle (h^3). apply() sets the flow
+// grid's h and smoothing; CoupledBird gives the lines the grid's (step.hpp), so they cannot
+// disagree.
 //
 // The flow step dt: the CFL number U0 dt / h = cfl, with dt rounded down to divide the flapping
 // period T into a whole number spp of steps (period means then cover whole steps). The multibody

@@ -44,6 +44,7 @@
 
 #include "flapsim/bird/bird.hpp"
 #include "flapsim/bird/power.hpp"
+#include "flapsim/core/air.hpp"
 #include "flapsim/coupling/wing_geometry.hpp"
 #include "flapsim/geometry/body_drag.hpp"
 #include "flapsim/geometry/wing_contour.hpp"
@@ -68,12 +69,12 @@ struct CouplingOptions {
   bird::GaitParams gait;  ///< rad, Hz
   bird::GaitRelations relations;
   double gait_blend_time = bird::kGaitBlendTime;  ///< s, transitions between gait parameters
-  double U0 = 15.0;      ///< m/s, flight speed (free stream (-U0, 0, 0) in D)
-  double rho = 1.225;    ///< kg/m^3
-  double nu = 1.48e-5;   ///< m^2/s
-  double dt = 0.0;       ///< s, flow step
-  int mb_substeps = 1;   ///< multibody RK4 steps per flow step
-  int line_points = 24;  ///< lifting-line points per wing (root and tip included)
+  double U0 = 15.0;           ///< m/s, flight speed (free stream (-U0, 0, 0) in D)
+  double rho = kAirDensity;   ///< kg/m^3
+  double nu = kAirViscosity;  ///< m^2/s
+  double dt = 0.0;            ///< s, flow step
+  int mb_substeps = 1;        ///< multibody RK4 steps per flow step
+  int line_points = 24;       ///< lifting-line points per wing (root and tip included)
   /// Start each step's extraction with the previous step's tangent baseline (true) or always
   /// with 1 chord (false); see extract_wing_line.
   bool sticky_baseline = true;

@@ -3,6 +3,7 @@
 // cases' check.* keys).
 #pragma once
 
+#include "flapsim/core/air.hpp"
 #include "flapsim/validation/vpm_observer.hpp"
 #include "flapsim/vpm/options.hpp"
 
@@ -39,7 +40,7 @@ RingResult run_vortex_ring(const RingCase& c, const StepObserver& obs = {});
 struct HighReCase {
   int n = 48;
   double R = 0.3, a = 0.06, re = 2e5;  ///< m, m, Gamma/nu
-  double nu = 1.48e-5;                 ///< m^2/s (air)
+  double nu = kAirViscosity;           ///< m^2/s (air)
   double amp = 0.02;                   ///< relative amplitude of the core perturbation
   double turnovers = 20;               ///< duration in core turnover times 4 pi^2 a^2 / Gamma
   double dt = 0.0;                     ///< s; 0 = from lcfl 0.3 at the initial peak vorticity
