@@ -12,3 +12,10 @@ if(shipped_scenarios)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenarios.parse PROPERTIES LABELS "unit")
 endif()
+
+# The parameter groups of the scenario kinds (cases/params.hpp), against the built-in models.
+add_executable(validation_params_tests params_test.cpp)
+target_link_libraries(validation_params_tests PRIVATE flapsim_options flapsim::app flapsim_cases
+  GTest::gtest GTest::gtest_main)
+gtest_discover_tests(validation_params_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  PROPERTIES LABELS unit TIMEOUT 120 DISCOVERY_TIMEOUT 60)

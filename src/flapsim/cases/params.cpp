@@ -210,7 +210,7 @@ void polar_keys(Schema& s) {
            {}, "AS6092 XFOIL polars (comma-separated, relative to the repository)");
   s.string("polar.extension", std::string("flat-plate"), {},
            "beyond the tables' alpha range (-10..16 deg): flat-plate (blend to the flat plate) "
-           "or hold-edge (edge coefficients held); polar/extension.hpp, docs/coupling.md");
+           "or hold-edge (edge coefficients held); polar/extension.hpp, docs/polar.md");
   s.string("polar.stall", std::string("separation-lag"), {"separation-lag", "quasi-steady"},
            "lift model past stall: separation-lag (the attachment lags its static value by "
            "tau = polar.lag_chords c/|V|; makes the line's solution unique, "
