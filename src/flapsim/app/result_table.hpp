@@ -6,10 +6,10 @@
 //     scenario   scenarios/ibis_gait.toml
 //     threads    2, wall time 0.32 s
 //   results
-//     P_mean_last_period             24.9 W
-//     coordinates                      42
-//     feather_settle_rate       9.844e-10 rad/s
-//     tau_max_sX                    2.327 N m
+//     joint power, last period      24.9 W    mean (eq. 7), both wings
+//     dissipated by the feathers    24.9 W    equals the joint power for a periodic motion
+//     max |tau_sY|                0.2616 N m  right wing, last period
+//     coordinates                     42
 //   validation: FAIL (periodicity: needs >= 5 periods)       (kinds with a verdict)
 //   outputs in out/
 //     summary.json (every result, full precision), scenario.resolved.toml, timeseries.csv
