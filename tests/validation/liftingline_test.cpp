@@ -103,9 +103,10 @@ TEST(EllipticWingCli, FractionalAspectRatioLabelsItsRuns) {
   const auto f =
       write_file(d / "s.toml", std::string("kind = \"elliptic-wing\"\n") + kSmall +
                                    "[wing]\naspect_ratio = 6.5\nsecond_aspect_ratio = 7\n");
-  // The tolerances are not met at this resolution: the run completes, the verdict may fail.
+  // The tolerances need not be met at this resolution: a completed run exits 0 whatever its
+  // verdict (`flapsim validate` is the command that fails on it).
   const Cli r = cli({"run", f, "-o", (d / "out").string(), "--no-plots", "-q", "--threads", "1"});
-  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   for (const char* run : {"AR6.5_n8", "AR6.5_n16", "AR7_n8", "AR7_n16"})
     EXPECT_TRUE(fs::exists(d / "out" / (std::string(run) + ".csv"))) << run;
   std::ifstream s(d / "out" / "summary.json");

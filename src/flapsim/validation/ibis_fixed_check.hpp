@@ -1,5 +1,5 @@
 // The acceptance of the coupled bird with its body held fixed (scenario kind ibis-fixed;
-// docs/validation/coupling.md): what a flapping bird in its own wake must show.
+// docs/VALIDATION.md, "Coupling"): what a flapping bird in its own wake must show.
 //   periodicity  the last two period means of (F_X, F_Z) differ by < periodic x |F|;
 //   lift peak    the largest lift (-F_Z) of the last period lies within +-peak_phase of
 //                mid-downstroke (t/T = 0 mod 1, the gait's phase origin);
