@@ -215,14 +215,14 @@ void CoupledBird::load_the_feathers() {
   for (int side = 0; side < 2; ++side) {
     const auto feathers = feather_segments(bird_, d_lines_, side);
     const std::size_t n = line_[side].points.size();
-    std::vector<Vec3> px(n), pf(n), pm(n);
+    load_x_.resize(n), load_f_.resize(n), load_m_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
       const ll::PointResult& pr = lines_[side].result.points[solver_index(k, n, side)];
-      px[k] = line_[side].points[k].position;
-      pf[k] = pr.force;
-      pm[k] = pr.moment;
+      load_x_[k] = line_[side].points[k].position;
+      load_f_[k] = pr.force;
+      load_m_[k] = pr.moment;
     }
-    const auto fl = geo::transfer_line_forces(feathers, px, pf, pm);
+    const auto fl = geo::transfer_line_forces(feathers, load_x_, load_f_, load_m_);
     for (int k = 0; k < fb::kFeathers; ++k) {
       const fb::FeatherIndex& fi = bird_.wing[side].feather[k];
       loads_.add(fi.frame, 0.5 * (fi.root_frame + fi.tip_frame), fl[k].force, fl[k].moment);

@@ -175,8 +175,10 @@ class CoupledBird {
   geometry::BodyDragParams drag_;
   // Buffers of the stages, allocated once.
   VecX qdd_;
-  std::vector<Vec3> x_, u_, px_, pa_;
-  std::vector<std::vector<Vec3>> u_flow_;  ///< [side][point]
+  std::vector<Vec3> x_, u_;                     ///< line points (m) and their flow velocity (m/s)
+  std::vector<Vec3> load_x_, load_f_, load_m_;  ///< one line's points (m), forces (N), moments
+  std::vector<Vec3> px_, pa_;                   ///< particles for the flow: x (m), alpha (m^3/s)
+  std::vector<std::vector<Vec3>> u_flow_;       ///< [side][point]
   std::vector<liftingline::VortexParticle> shed_, bound_;
   StageTimes times_;
   StepReport r_;
