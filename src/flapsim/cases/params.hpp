@@ -14,8 +14,9 @@
 //               gait.blend_time, gait.relations.*          (table 1, section 4.1)
 //   polar       polar.files, polar.extension,              polar::TabulatedPolar and the
 //               polar.stall, polar.lag_chords              separation lag (polar/)
-//   resolution  resolution.h, cfl, core_over_h,            coupling::Resolution
-//               line_points, mb_dt_max
+//   resolution  resolution.h, cfl, core_over_h,            coupling::Resolution (and
+//               line_points, mb_dt_max;                    CouplingOptions::sticky_baseline)
+//               extraction.sticky_baseline
 //   domain      domain.front, half_width, half_height,     coupling::Domain
 //               bird_behind; wake.periods, outflow_length
 //   wake        wake.cv_*, wake.frozen*                    coupling::DiagnosticsSpec
