@@ -24,13 +24,17 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"bird", {"multibody", "geometry", "core"}},
     {"control", {"core"}},
     {"wake", {"vpm", "core"}},
-    {"coupling", {"bird", "liftingline", "vpm", "multibody", "control", "wake", "polar", "geometry", "io", "core"}},
+    {"coupling",
+     {"bird", "liftingline", "vpm", "multibody", "control", "wake", "polar", "geometry", "io",
+      "core"}},
     // Validation drivers, reference solutions and studies: may use every physics module.
-    {"validation", {"coupling", "bird", "liftingline", "vpm", "multibody", "control", "wake", "polar",
-                    "geometry", "io", "core"}},
+    {"validation",
+     {"coupling", "bird", "liftingline", "vpm", "multibody", "control", "wake", "polar", "geometry",
+      "io", "core"}},
     // Scenario kinds glue everything together for `flapsim run` / `validate`.
-    {"cases", {"scenario", "io", "validation", "coupling", "bird", "liftingline", "vpm", "multibody",
-               "control", "wake", "polar", "geometry", "core"}},
+    {"cases",
+     {"scenario", "io", "validation", "coupling", "bird", "liftingline", "vpm", "multibody",
+      "control", "wake", "polar", "geometry", "core"}},
     {"app", {"scenario", "io", "core"}},
 };
 

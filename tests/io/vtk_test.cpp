@@ -32,8 +32,10 @@ struct ArrayInfo {
 /// Parses the DataArray tags (in file order) of a VTK XML file with appended data.
 std::vector<ArrayInfo> arrays(const std::string& xml) {
   std::vector<ArrayInfo> out;
-  std::regex tag(R"re(<DataArray type="(\w+)" Name="([^"]+)"(?: NumberOfComponents="(\d)")? format="appended" offset="(\d+)"/>)re");
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), tag); it != std::sregex_iterator(); ++it) {
+  std::regex tag(
+      R"re(<DataArray type="(\w+)" Name="([^"]+)"(?: NumberOfComponents="(\d)")? format="appended" offset="(\d+)"/>)re");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), tag); it != std::sregex_iterator();
+       ++it) {
     ArrayInfo a;
     a.type = (*it)[1];
     a.name = (*it)[2];
@@ -91,8 +93,12 @@ TEST(Vti, HeaderOffsetsByteCountsAndValuesReadBack) {
     write_vti(p.string(), img, prec);
     const std::string file = slurp(p.string());
 
-    EXPECT_NE(file.find(R"(<VTKFile type="ImageData" version="1.0" byte_order="LittleEndian" header_type="UInt64">)"), std::string::npos);
-    EXPECT_NE(file.find(R"(WholeExtent="0 3 0 2 0 1" Origin="-1 0.5 2" Spacing="0.1 0.1 0.1")"), std::string::npos);
+    EXPECT_NE(
+        file.find(
+            R"(<VTKFile type="ImageData" version="1.0" byte_order="LittleEndian" header_type="UInt64">)"),
+        std::string::npos);
+    EXPECT_NE(file.find(R"(WholeExtent="0 3 0 2 0 1" Origin="-1 0.5 2" Spacing="0.1 0.1 0.1")"),
+              std::string::npos);
     auto as = arrays(file);
     ASSERT_EQ(as.size(), 2u);
     EXPECT_EQ(as[0].name, "omega_mag");
@@ -132,7 +138,8 @@ TEST(Vtp, PointsLinesAndPointDataReadBack) {
   const fs::path p = tmpdir("vtp") / "l.vtp";
   write_vtp(p.string(), pd);
   const std::string file = slurp(p.string());
-  EXPECT_NE(file.find(R"(NumberOfPoints="5" NumberOfVerts="0" NumberOfLines="2")"), std::string::npos);
+  EXPECT_NE(file.find(R"(NumberOfPoints="5" NumberOfVerts="0" NumberOfLines="2")"),
+            std::string::npos);
   auto as = arrays(file);
   ASSERT_EQ(as.size(), 4u);  // gamma, Points, connectivity, offsets
   EXPECT_EQ(as[1].name, "Points");
@@ -159,7 +166,9 @@ TEST(Pvd, CollectionIndexesFilesOverTime) {
   out.field("omega", 0, 0.0, img);
   out.field("omega", 10, 0.025, img);
   const std::string pvd = slurp((d / "fields" / "omega.pvd").string());
-  EXPECT_NE(pvd.find(R"(<DataSet timestep="0" part="0" file="omega_000000.vti"/>)"), std::string::npos);
-  EXPECT_NE(pvd.find(R"(<DataSet timestep="0.025" part="0" file="omega_000010.vti"/>)"), std::string::npos);
+  EXPECT_NE(pvd.find(R"(<DataSet timestep="0" part="0" file="omega_000000.vti"/>)"),
+            std::string::npos);
+  EXPECT_NE(pvd.find(R"(<DataSet timestep="0.025" part="0" file="omega_000010.vti"/>)"),
+            std::string::npos);
   EXPECT_TRUE(fs::exists(d / "fields" / "omega_000010.vti"));
 }

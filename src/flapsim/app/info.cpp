@@ -5,9 +5,9 @@
 #include <sstream>
 #include <thread>
 
+#include <toml++/toml.h>
 #include <CLI/Version.hpp>
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 #ifdef FLAPSIM_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -46,7 +46,8 @@ std::string info_text(int threads) {
 #endif
   os << "  OpenMP       " << _OPENMP << ", " << omp_get_num_procs() << " processors, running with "
      << threads << " threads\n";
-  os << "  toml++       " << TOML_LIB_MAJOR << "." << TOML_LIB_MINOR << "." << TOML_LIB_PATCH << "\n";
+  os << "  toml++       " << TOML_LIB_MAJOR << "." << TOML_LIB_MINOR << "." << TOML_LIB_PATCH
+     << "\n";
   os << "  CLI11        " << CLI11_VERSION << "\n";
   os << "  nlohmann     " << NLOHMANN_JSON_VERSION_MAJOR << "." << NLOHMANN_JSON_VERSION_MINOR
      << "." << NLOHMANN_JSON_VERSION_PATCH << "\n";

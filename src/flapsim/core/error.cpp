@@ -14,8 +14,8 @@ RunError::RunError(long step, const std::string& quantity, const std::string& wh
       quantity_(quantity) {}
 
 void check_failed(const char* expr, const std::string& msg, const char* file, int line) {
-  throw std::invalid_argument(std::string(file) + ":" + std::to_string(line) + ": check (" +
-                              expr + ") failed: " + msg);
+  throw std::invalid_argument(std::string(file) + ":" + std::to_string(line) + ": check (" + expr +
+                              ") failed: " + msg);
 }
 
 }  // namespace flapsim

@@ -40,13 +40,14 @@ class RunError : public std::runtime_error {
   std::string quantity_;
 };
 
-[[noreturn]] void check_failed(const char* expr, const std::string& msg, const char* file, int line);
+[[noreturn]] void check_failed(const char* expr, const std::string& msg, const char* file,
+                               int line);
 
 }  // namespace flapsim
 
-#define FLAPSIM_CHECK(cond, msg)                                                 \
-  do {                                                                           \
-    if (!(cond)) ::flapsim::check_failed(#cond, (msg), __FILE__, __LINE__);      \
+#define FLAPSIM_CHECK(cond, msg)                                            \
+  do {                                                                      \
+    if (!(cond)) ::flapsim::check_failed(#cond, (msg), __FILE__, __LINE__); \
   } while (0)
 
 #define FLAPSIM_ASSERT(cond) assert(cond)

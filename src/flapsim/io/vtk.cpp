@@ -73,7 +73,8 @@ class Appended {
   }
   void write(std::ostream& os) const {
     os << "  <AppendedData encoding=\"raw\">\n   _";
-    for (const auto& b : blocks_) os.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
+    for (const auto& b : blocks_)
+      os.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
     os << "\n  </AppendedData>\n";
   }
 
@@ -141,9 +142,8 @@ void write_vtp(const std::string& path, const PolyData& poly, Precision prec) {
   Appended app;
   std::ostringstream os;
   os << header("PolyData");
-  os << " <PolyData>\n  <Piece NumberOfPoints=\"" << np
-     << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << poly.lines.size()
-     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+  os << " <PolyData>\n  <Piece NumberOfPoints=\"" << np << "\" NumberOfVerts=\"0\" NumberOfLines=\""
+     << poly.lines.size() << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
   os << "   <PointData>\n";
   for (const auto& a : poly.point_data) {
     check_array(a, np);

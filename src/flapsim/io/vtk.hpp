@@ -21,8 +21,8 @@ enum class Precision { Float32, Float64 };
 
 struct DataArray {
   std::string name;
-  int components = 1;            ///< 1 (scalar) or 3 (vector)
-  std::vector<double> values;    ///< size = components * count, interleaved
+  int components = 1;          ///< 1 (scalar) or 3 (vector)
+  std::vector<double> values;  ///< size = components * count, interleaved
 };
 
 struct ImageData {

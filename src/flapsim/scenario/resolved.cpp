@@ -14,11 +14,20 @@ std::string toml_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default: out += c;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        out += c;
     }
   }
   return out + "\"";
@@ -70,8 +79,8 @@ std::string range_doc(const Key& k) {
     os << "one of";
     for (const auto& c : k.choices) os << " \"" << c << "\"";
   } else if (has_min || has_max) {
-    os << "range " << (k.min_exclusive ? "(" : "[") << (has_min ? toml_real(k.min) : "-inf")
-       << ", " << (has_max ? toml_real(k.max) : "inf") << "]";
+    os << "range " << (k.min_exclusive ? "(" : "[") << (has_min ? toml_real(k.min) : "-inf") << ", "
+       << (has_max ? toml_real(k.max) : "inf") << "]";
   }
   return os.str();
 }

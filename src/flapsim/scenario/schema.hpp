@@ -27,15 +27,15 @@ using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<
 
 /// One key of a schema.
 struct Key {
-  std::string path;              ///< dotted path, e.g. "vpm.h"
+  std::string path;  ///< dotted path, e.g. "vpm.h"
   Type type = Type::Double;
-  std::optional<Value> def;      ///< default; empty = required
+  std::optional<Value> def;          ///< default; empty = required
   double min = -1e300, max = 1e300;  ///< inclusive range for numbers (each element of arrays)
-  bool min_exclusive = false;    ///< range is (min, max] instead of [min, max]
+  bool min_exclusive = false;        ///< range is (min, max] instead of [min, max]
   std::vector<std::string> choices;  ///< allowed strings (empty = any)
-  int array_size = -1;           ///< required array length (-1 = any non-empty)
-  std::string unit;              ///< "m", "m/s", "deg", "" for dimensionless
-  std::string doc;               ///< one line, shown in docs and the resolved file
+  int array_size = -1;               ///< required array length (-1 = any non-empty)
+  std::string unit;                  ///< "m", "m/s", "deg", "" for dimensionless
+  std::string doc;                   ///< one line, shown in docs and the resolved file
 };
 
 /// The keys of one scenario kind. Builder-style: schema.real("vpm.h", 0.02, {0, 1}, "m", "...").
@@ -49,17 +49,17 @@ class Schema {
   static Range positive() { return {0.0, 1e300, true}; }
   static Range nonneg() { return {0.0, 1e300, false}; }
 
-  Schema& real(const std::string& path, std::optional<double> def, Range r,
-               const std::string& unit, const std::string& doc);
+  Schema& real(const std::string& path, std::optional<double> def, Range r, const std::string& unit,
+               const std::string& doc);
   Schema& integer(const std::string& path, std::optional<std::int64_t> def, Range r,
                   const std::string& doc);
   Schema& boolean(const std::string& path, std::optional<bool> def, const std::string& doc);
   Schema& string(const std::string& path, std::optional<std::string> def,
                  std::vector<std::string> choices, const std::string& doc);
-  Schema& reals(const std::string& path, std::optional<std::vector<double>> def, int size,
-                Range r, const std::string& unit, const std::string& doc);
-  Schema& integers(const std::string& path, std::optional<std::vector<std::int64_t>> def,
-                   int size, Range r, const std::string& doc);
+  Schema& reals(const std::string& path, std::optional<std::vector<double>> def, int size, Range r,
+                const std::string& unit, const std::string& doc);
+  Schema& integers(const std::string& path, std::optional<std::vector<std::int64_t>> def, int size,
+                   Range r, const std::string& doc);
 
   /// Adds a fully specified key (throws std::logic_error if the path is already declared).
   Schema& add_key(Key k) { return add(std::move(k)); }
