@@ -130,13 +130,7 @@ GaitRunResult run_gait(const GaitRunSpec& spec, io::Output& out, io::Progress& p
     progress.update(i, s.t);
   }
   progress.finish();
-  nlohmann::json j;
-  j["frame"] = "inertial I (X forward, Y right wing, Z down), m; right wing";
-  j["feather_names"] = {"p3", "p2", "p1", "s1", "s2", "s3", "s4"};
-  j["snapshots"] = snaps;
-  std::ofstream f(out.path("wing_snapshots.json"));
-  f << j.dump(1);
-  if (!f) throw RunError(-1, "I/O", "cannot write wing_snapshots.json");
+  write_wing_snapshots(out, snaps);
   return res;
 }
 

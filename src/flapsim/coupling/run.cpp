@@ -247,14 +247,7 @@ RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progre
         f.grid(), f.vorticity(), fz, 1,
         out.timeseries({"x_m", "z_m", "omega_max_real_1_s", "omega_max_frozen_1_s"}, "wake_side"));
   }
-  if (full) {
-    nlohmann::json j;
-    j["frame"] = "I (X forward, Y right wing, Z down), m; right wing";
-    j["snapshots"] = snaps;
-    std::ofstream f(out.path("wing_snapshots.json"));
-    f << j.dump(1);
-    if (!f) throw RunError(-1, "I/O", "cannot write wing_snapshots.json");
-  }
+  if (full) write_wing_snapshots(out, snaps);
   return res;
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+
+#include "flapsim/core/error.hpp"
 
 #include "flapsim/liftingline/line.hpp"
 
@@ -243,6 +246,16 @@ void write_projection(const vpm::Grid& g, const vpm::VectorField& real,
       }
       csv.row({g.origin[0] + i * g.h, g.origin[other] + b * g.h, mr, mf});
     }
+}
+
+void write_wing_snapshots(io::Output& out, const nlohmann::json& snapshots) {
+  nlohmann::json j;
+  j["frame"] = "inertial I (X forward, Y right wing, Z down), m; right wing";
+  j["feather_names"] = {"p3", "p2", "p1", "s1", "s2", "s3", "s4"};
+  j["snapshots"] = snapshots;
+  std::ofstream f(out.path("wing_snapshots.json"));
+  f << j.dump(1);
+  if (!f) throw RunError(-1, "I/O", "cannot write wing_snapshots.json");
 }
 
 nlohmann::json wing_snapshot(const CoupledBird& c, double t_over_T) {

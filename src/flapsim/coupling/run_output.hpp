@@ -22,6 +22,7 @@
 
 #include "flapsim/coupling/step.hpp"
 #include "flapsim/io/csv.hpp"
+#include "flapsim/io/output.hpp"
 #include "flapsim/io/vtk.hpp"
 #include "flapsim/vpm/grid.hpp"
 
@@ -54,6 +55,9 @@ io::ImageData wake_image(const vpm::Grid& g, const vpm::VectorField& omega,
 /// view, rows x, z) of two fields, as rows x, y|z, real, frozen.
 void write_projection(const vpm::Grid& g, const vpm::VectorField& real,
                       const vpm::VectorField& frozen, int along, io::CsvWriter& csv);
+/// Writes OUT/wing_snapshots.json: the snapshots with their frame and the feathers' names.
+/// Throws RunError if it cannot.
+void write_wing_snapshots(io::Output& out, const nlohmann::json& snapshots);
 /// The right wing at the last line solve (bones, feathers, line, sections, circulation).
 nlohmann::json wing_snapshot(const CoupledBird& c, double t_over_T);
 
