@@ -83,7 +83,9 @@ TEST(RunCoupled, PeriodMeanIsTheMeanOfTheStepsAndEveryStepHasARow) {
   ASSERT_EQ(r.status, Status::ok);
   ASSERT_EQ(r.periods.size(), 1u);
   ASSERT_EQ(r.steps, r.steps_per_period);
-  // The loads hold over each step: eq. 7 is the plain mean of the steps' values.
+  // The loads hold over each step: eq. 7 is the plain mean of the steps' values. Tolerance:
+  // round-off of ~40 terms summed in a different order (~1e-15), with margin; a wrong window
+  // (one step more or less) would move the mean by ~|F| / 40, far above it.
   ASSERT_EQ(r.last.FX.size(), std::size_t(r.steps_per_period));
   const double mx = std::accumulate(r.last.FX.begin(), r.last.FX.end(), 0.0) / r.last.FX.size();
   const double mz = std::accumulate(r.last.FZ.begin(), r.last.FZ.end(), 0.0) / r.last.FZ.size();
