@@ -20,6 +20,8 @@ packages=(
   libmujoco-dev
   # plots (tools/plot.py runs on /usr/bin/python3)
   python3-matplotlib python3-numpy
+  # rendered 3-D wake pictures (tools/render_wake.py: VTK offscreen under xvfb-run)
+  python3-vtk9
   # airfoil polars (tools/make_polar.sh): xfoil on a private X display
   xfoil xvfb xauth xfonts-base
 )
