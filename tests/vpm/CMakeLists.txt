@@ -4,7 +4,7 @@
 # src/flapsim/validation/ also link flapsim::validation.
 file(GLOB vpm_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 set(validation_tests diffusion_test high_re_ring_test outflow_test poisson_fields_test
-    poisson_test reproject_test solver_test vortex_ring_test)
+    poisson_test reproject_test shift_test solver_test vortex_ring_test)
 foreach(src IN LISTS vpm_tests)
   get_filename_component(stem ${src} NAME_WE)
   if(stem MATCHES "^(poisson|green|grid|field)")

@@ -134,6 +134,8 @@ long VpmSolver::step_count() const { return impl_->nstep; }
 long VpmSolver::cfl_violations() const { return impl_->cfl_violations; }
 const Particles& VpmSolver::particles() const { return impl_->p; }
 
+Vec3 VpmSolver::shift_grid(const std::array<int, 3>& cells) { return impl_->shift_grid(cells); }
+
 void VpmSolver::set_particles(const Particles& p) {
   impl_->p = p;
   impl_->on_nodes = false;

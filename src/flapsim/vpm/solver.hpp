@@ -35,6 +35,7 @@
 // thread counts.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -104,6 +105,14 @@ class VpmSolver {
   void q_criterion(ScalarField& q);
   /// Applies the reprojection (reproject.hpp) to the current particles now (remeshes them).
   void reproject_now();
+  /// Re-centring: moves the grid by whole cells, origin += h cells (frame D; unbounded axes
+  /// only), so that a fixed-size domain follows a body drifting through D. Particles whose
+  /// kernel support falls outside the moved grid are removed (counted in
+  /// total_boundary_lost(); returned as int omega dV, m^3/s); particles on nodes stay on nodes.
+  /// The outflow zone moves with the grid. Call between steps: the bound vorticity is
+  /// forgotten (set it again). Nothing else changes: the velocity at a point is that of the
+  /// old grid minus what the removed particles induced there (solver_shift.cpp).
+  Vec3 shift_grid(const std::array<int, 3>& cells);
   /// Totals since construction: dropped by remeshing, removed by the outflow, lost at edges.
   Vec3 total_dropped() const;
   Vec3 total_outflow_removed() const;

@@ -9,6 +9,7 @@
 //   solver_outflow.cpp  after advection: outflow damping, periodic wrap, particles leaving the
 //                       grid; the outflow closure grad f x u on the zone's nodes
 //   solver_remesh.cpp   remeshing (particles from the nodal vorticity) and reprojection
+//   solver_shift.cpp    re-centring: the grid moved by whole cells under the particles
 // Private to the vpm library: only the solver's own files include it.
 #pragma once
 
@@ -94,6 +95,10 @@ struct VpmSolver::Impl {
                            double& dropped_abs);
   /// Reprojects w to a solenoidal field (options.reprojection: curl or gradient method).
   void reproject(VectorField& w);
+
+  // ---- re-centring (solver_shift.cpp) --------------------------------------------------
+  /// Moves the grid by whole cells; returns int omega dV (m^3/s) of the particles left out.
+  Vec3 shift_grid(const std::array<int, 3>& cells);
 };
 
 }  // namespace flapsim::vpm
