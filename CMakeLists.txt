@@ -16,6 +16,7 @@ endif()
 option(FLAPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLAPSIM_WERROR "Treat warnings as errors" OFF)
 option(FLAPSIM_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(FLAPSIM_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; the \"fuzz\" preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -45,6 +46,14 @@ if(FLAPSIM_SANITIZE)
   target_compile_options(flapsim_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(flapsim_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(FLAPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FLAPSIM_FUZZ needs clang (libFuzzer): use the \"fuzz\" preset")
+  endif()
+  target_compile_options(flapsim_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(flapsim_options INTERFACE -fsanitize=address,undefined)
+endif()
 target_include_directories(flapsim_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 include(cmake/flapsim.cmake)
@@ -72,6 +81,9 @@ foreach(m IN LISTS FLAPSIM_MODULES)
   endif()
 endforeach()
 
+# The fuzzing harnesses' bodies (always) and libFuzzer programs (FLAPSIM_FUZZ only).
+add_subdirectory(fuzz)
+
 # Tests mirror the modules: tests/<module>/CMakeLists.txt.
 # tests/validation holds the validation cases run through the CLI (and the tests of the
 # validation library): it needs the executable.
@@ -80,6 +92,7 @@ list(REMOVE_ITEM test_dirs validation)
 if(TARGET flapsim)
   list(APPEND test_dirs validation)
 endif()
+list(APPEND test_dirs fuzz)
 foreach(m IN LISTS test_dirs)
   if(EXISTS ${PROJECT_SOURCE_DIR}/tests/${m}/CMakeLists.txt)
     add_subdirectory(tests/${m})

@@ -1,12 +1,12 @@
 # flapsim: the two commands of the quick start, and a few more.
 #   make run    install missing Debian packages, build Release, run scenarios/default.toml -> out/
 #   make test   install, build Release, run the test suite (unit + fast validation; not `long`)
-# Others: make bench | make test-long | make sanitize | make format | make clean
+# Others: make bench | make test-long | make sanitize | make fuzz | make format | make clean
 JOBS ?= $(shell nproc)
 MAKEFLAGS += --no-print-directory
 FLAPSIM := build/release/flapsim
 
-.PHONY: all deps build run test test-long sanitize bench format clean
+.PHONY: all deps build run test test-long sanitize fuzz bench format clean
 
 all: build
 
@@ -31,6 +31,14 @@ sanitize: deps
 	@cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan
 
+# libFuzzer harnesses of fuzz/ (clang-14), each run for FUZZ_RUNS executions (fuzz/run.sh).
+FUZZ_RUNS ?= 100000
+fuzz:
+	@bash scripts/install-deps.sh fuzz
+	@cmake --preset fuzz > build-configure-fuzz.log 2>&1 || (cat build-configure-fuzz.log; exit 1)
+	@cmake --build --preset fuzz -j $(JOBS) --target scenario_fuzz polar_fuzz
+	@bash fuzz/run.sh build/fuzz $(FUZZ_RUNS)
+
 bench: build
 	@for b in build/release/bench/*_bench; do echo "== $$b"; $$b --benchmark_counters_tabular=true || exit 1; done
 
@@ -38,4 +46,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf build out build-configure.log build-configure-asan.log
+	rm -rf build out build-configure.log build-configure-asan.log build-configure-fuzz.log

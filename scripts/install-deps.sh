@@ -2,6 +2,7 @@
 # Installs the Debian 12 packages flapsim builds, tests and plots with, when they are missing.
 # Idempotent: packages already installed are left alone and nothing is downloaded for them.
 # Uses sudo when not run as root. Set FLAPSIM_SKIP_DEPS=1 to skip (e.g. on a non-Debian system).
+# `install-deps.sh fuzz` also installs what `make fuzz` needs (clang-14, libFuzzer, its OpenMP).
 set -euo pipefail
 
 if [[ "${FLAPSIM_SKIP_DEPS:-0}" == "1" ]]; then
@@ -25,6 +26,10 @@ packages=(
   # airfoil polars (tools/make_polar.sh): xfoil on a private X display
   xfoil xvfb xauth xfonts-base
 )
+
+if [[ "${1:-}" == "fuzz" ]]; then
+  packages+=(clang-14 libfuzzer-14-dev libomp-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

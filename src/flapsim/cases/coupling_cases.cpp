@@ -313,7 +313,7 @@ FLAPSIM_REGISTER_KIND(ibis_fixed, [] {
   k.validation = true;
   keys(k.schema);
   k.run = run_ibis_fixed;
-  k.plot_scripts = {"plot_coupling.py", "render_wake.py"};
+  k.plot_scripts = std::vector<std::string>({"plot_coupling.py", "render_wake.py"});
   return k;
 }());
 
