@@ -1,1 +1,8 @@
 flapsim_test(app_tests SOURCES cli_test.cpp result_table_test.cpp LIBS flapsim::app)
+
+# Interrupting a running process (SIGTERM, SIGINT, twice): needs the executable.
+if(TARGET flapsim)
+  add_test(NAME app.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh
+    $<TARGET_FILE:flapsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app.interrupt PROPERTIES LABELS unit TIMEOUT 300)
+endif()

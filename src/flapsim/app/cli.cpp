@@ -1,5 +1,7 @@
 #include "flapsim/app/cli.hpp"
 
+#include "flapsim/io/interrupt.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -52,7 +54,10 @@ Exit codes:
   0  the run completed (a validation kind's verdict, PASS or FAIL, is printed, not an error:
      `flapsim validate` is the command that fails on it)
   1  the run failed (NaN, blow-up, I/O); summary.json says "status": "failed" and why
-  2  bad input (file:line: problem); nothing is run)";
+  2  bad input (file:line: problem); nothing is run
+  130, 143  interrupted by SIGINT (Ctrl-C) or SIGTERM: the run stopped after its current step,
+     its outputs hold every step until then, summary.json says "status": "interrupted" with the
+     step and time reached; a second signal ends it at once)";
 
 constexpr const char* kValidateFooter = R"(
 Each case is a scenario kind with a reference (analytic or published) and a tolerance; it runs
@@ -83,6 +88,11 @@ int cmd_run(const std::string& file, const std::vector<std::string>& sets, RunOp
   spdlog::info("running '{}' (kind {}) into {}/ on {} threads", file, sc.kind->name, opt.out_dir,
                resolve_threads(opt.threads));
   RunReport rep = run_scenario(sc, opt);
+  if (rep.status == "interrupted") {
+    std::cerr << "flapsim: " << rep.reason << "; " << opt.out_dir
+              << "/summary.json records \"status\": \"interrupted\" and the step reached\n";
+    return rep.exit_code;
+  }
   if (rep.status != "ok") {
     std::cerr << "flapsim: error: " << rep.reason << "\n"
               << "flapsim: the run failed; " << opt.out_dir
@@ -122,6 +132,10 @@ int cmd_validate(std::vector<std::string> cases, bool all, bool json, bool list,
   for (const auto& sc : scs) {
     opt.out_dir = base + "/" + sc.kind->name;
     RunReport rep = run_scenario(sc, opt);
+    if (rep.status == "interrupted") {  // the remaining cases are not run
+      std::cerr << "flapsim: " << sc.kind->name << ": " << rep.reason << "\n";
+      return rep.exit_code;
+    }
     const bool passed = rep.status == "ok" && rep.result.passed;
     failed += passed ? 0 : 1;
     code = std::max(code, passed ? 0 : rep.exit_code == 2 ? 2 : 1);
@@ -190,6 +204,7 @@ int cmd_export_mjcf(const std::string& file, const std::vector<std::string>& set
 }  // namespace
 
 int main(int argc, char** argv) {
+  io::install_interrupt_handlers();
   CLI::App app{
       "flapsim: simulator of controlled flapping bird flight (multibody bird + vortex "
       "particle-mesh flow with immersed lifting lines)",

@@ -12,6 +12,7 @@
 
 #include "flapsim/app/cli.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/io/interrupt.hpp"
 #include "flapsim/io/output.hpp"
 
 namespace fs = std::filesystem;
@@ -86,6 +87,9 @@ RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
   try {
     kind.run(sc.params, ctx);
     rep.status = "ok";
+  } catch (const io::Interrupted& e) {  // SIGINT/SIGTERM, between two steps (io/interrupt.hpp)
+    rep.status = "interrupted", rep.reason = e.what(), rep.exit_code = 128 + e.signal();
+    s["interrupted"] = {{"signal", e.signal()}, {"step", e.step()}, {"t_s", e.t()}};
   } catch (const InputError& e) {
     rep.status = "failed", rep.reason = e.what(), rep.exit_code = 2;
   } catch (const RunError& e) {

@@ -1,1 +1,1 @@
-flapsim_module(io SOURCES vtk.cpp csv.cpp output.cpp DEPS flapsim::core nlohmann_json::nlohmann_json)
+flapsim_module(io SOURCES vtk.cpp csv.cpp output.cpp interrupt.cpp DEPS flapsim::core nlohmann_json::nlohmann_json)

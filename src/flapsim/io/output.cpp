@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/io/interrupt.hpp"
 
 namespace fs = std::filesystem;
 
@@ -85,6 +86,7 @@ void Progress::start(const std::string& label, long total_steps) {
 }
 
 void Progress::update(long step, double t_s) {
+  check_interrupt(step, t_s);  // a run stops here, between steps, after SIGINT/SIGTERM
   if (!enabled_) return;
   const double now = now_s();
   if (last_ >= 0 && now - last_ < 0.25 && step != total_) return;

@@ -53,6 +53,8 @@ class Progress {
   Progress(bool enabled);
   /// Starts a phase with a known number of steps (0 = unknown).
   void start(const std::string& label, long total_steps);
+  /// Step `step` (completed) at time t_s. Throws Interrupted (interrupt.hpp) after a SIGINT or
+  /// SIGTERM, whether the line is shown or not: the kinds' loops stop here.
   void update(long step, double t_s);
   /// Ends the line.
   void finish();
