@@ -48,12 +48,13 @@ print("interrupted at step", step, "with", len(rows) - 1, "rows: ok")
 PY
 done
 
-# Two signals: the second one ends the process at once, the summary stays "running".
+# Two signals: the second one ends the process at once, the summary stays "running". (Two
+# different signals: two of the same kind sent at once may merge into one delivery.)
 out="$tmp/twice"
 run "$out"
 wait_rows "$out" 2 "$pid"
-kill -s TERM "$pid"; kill -s TERM "$pid"
+kill -s TERM "$pid"; kill -s INT "$pid"
 set +e; wait "$pid"; rc=$?; set -e
-[[ $rc -eq 143 ]] || { echo "two signals: exit $rc, expected 143"; exit 1; }
+[[ $rc -eq 143 || $rc -eq 130 ]] || { echo "two signals: exit $rc, expected 130 or 143"; exit 1; }
 grep -q '"status": "running"' "$out/summary.json" || { echo "two signals: summary written"; exit 1; }
-echo "two signals: exit 143: ok"
+echo "two signals: exit $rc, summary untouched: ok"
