@@ -27,7 +27,13 @@ std::string toml_string(const std::string& s) {
         out += "\\t";
         break;
       default:
-        out += c;
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {  // TOML forbids them raw
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned>(c) & 0xffu);
+          out += buf;
+        } else {
+          out += c;
+        }
     }
   }
   return out + "\"";
