@@ -277,7 +277,12 @@ void apply_override(const Schema& schema, Params& params, const std::string& ass
     if (k->type != Type::String)
       throw InputError(where,
                        "key '" + path + "' must be " + type_name(*k) + ", got '" + value + "'");
-    t = toml::table{{"v", value}};
+    try {  // an unquoted string: read as the TOML string it stands for (UTF-8 checked)
+      t = toml::parse("v = " + toml_string(value));
+    } catch (const toml::parse_error& e) {
+      throw InputError(where, "key '" + path + "': the value is not valid text (" +
+                                  std::string(e.description()) + ")");
+    }
   }
   const toml::node* n = t.get("v");
   params.set(path, to_value(*k, *n, where), where);

@@ -37,6 +37,9 @@ void apply_override(const Schema& schema, Params& params, const std::string& ass
 /// The fully resolved scenario as TOML (every key, with unit and description as comments):
 /// parsing it back gives the same Params.
 std::string resolved_toml(const Kind& kind, const Params& params);
+/// s as a TOML basic string, quotes included (quotes, backslashes and control characters
+/// escaped); bytes that are not UTF-8 are left as they are (a TOML reader refuses them).
+std::string toml_string(const std::string& s);
 /// A commented template listing every key of the kind with its default, range and unit.
 std::string describe_kind(const Kind& kind);
 

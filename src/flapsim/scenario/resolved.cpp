@@ -8,8 +8,6 @@
 
 namespace flapsim::scenario {
 
-namespace {
-
 std::string toml_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -38,6 +36,8 @@ std::string toml_string(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
 
 /// Shortest text that reads back to the same double, always a TOML float.
 std::string toml_real(double x) {
