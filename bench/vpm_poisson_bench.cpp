@@ -5,9 +5,16 @@
 // (getrusage), and the relative L2/max velocity errors on the compact C-infinity bump of
 // validation/poisson_fields.hpp (the accuracy of that run).
 //
+// BM_BirdGrid_Velocity: the velocity solve on the default coupled run's flow grid (98 x 37 x 31
+// nodes, h = 5 cm, unbounded, Estimate plans as the run), with the FFT-friendly padding
+// (arg 1: 196 x 80 x 64) and with the exact doubling (arg 0: 196 x 74 x 62) as its baseline.
+//
 //   ./vpm_poisson_bench --benchmark_filter=Velocity   (docs/PERFORMANCE.md, "VPM")
+//   ./vpm_poisson_bench --benchmark_filter=BirdGrid   (docs/PERFORMANCE.md, "Poisson solver")
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+
+#include <cmath>
 
 #include "flapsim/validation/poisson_fields.hpp"
 #include "flapsim/vpm/poisson.hpp"
@@ -101,6 +108,37 @@ void BM_Streamfunction_Hej6(benchmark::State& s) {
 void BM_Scalar_Hej6(benchmark::State& s) {
   run(s, What::Scalar, GreenKernel::Hej6, CurlMethod::GreenGradient);
 }
+
+// Default coupled run's grid: the velocity of a smooth random-phase field (the timing does not
+// depend on the values).
+void BM_BirdGrid_Velocity(benchmark::State& state) {
+  Grid g;
+  g.n = {98, 37, 31};
+  g.h = 0.05;
+  PoissonOptions o;
+  o.fft_friendly = state.range(0) != 0;
+  o.threads = int(state.range(1));
+  PoissonSolver solver(g, o);
+  VectorField w = make_vector_field(g), u = make_vector_field(g);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < g.size(); ++i) w.c[c][i] = std::sin(0.37 * double(i) + c);
+  solver.velocity(w, u);  // warm-up
+  for (auto _ : state) {
+    solver.velocity(w, u);
+    benchmark::ClobberMemory();
+  }
+  const auto M = solver.transform_lengths();
+  state.counters["M_points"] = double(M[0]) * M[1] * M[2];
+  state.counters["ns_per_point"] =
+      benchmark::Counter(double(g.size()) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BirdGrid_Velocity)
+    ->ArgNames({"fft_friendly", "threads"})
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 #define FLAPSIM_POISSON_ARGS \
   ArgsProduct({{64, 128}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)

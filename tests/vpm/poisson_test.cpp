@@ -92,8 +92,8 @@ void random_field(VectorField& w, std::size_t n, unsigned seed) {
   }
 }
 
-void expect_matches_direct(const std::array<Boundary, 3>& bc, GreenKernel kernel) {
-  const Grid g = small_grid();
+void expect_matches_direct(const std::array<Boundary, 3>& bc, GreenKernel kernel,
+                           const Grid& g = small_grid()) {
   PoissonOptions o;
   o.bc = bc;
   o.kernel = kernel;
@@ -143,6 +143,19 @@ TEST(PoissonSolver, UnboundedEqualsDirectSummation) {
     expect_matches_direct({Boundary::Unbounded, Boundary::Unbounded, Boundary::Unbounded}, k);
 }
 
+TEST(PoissonSolver, PaddedToFftFriendlyLengthsEqualsDirectSummation) {
+  // 2n = 22 -> 24 along y: the kernel's samples at offsets 11, 12 lie outside the linear
+  // convolution's reach; also with a periodic axis.
+  Grid g = small_grid();
+  g.n = {5, 11, 4};
+  PoissonSolver s(g, PoissonOptions{});
+  EXPECT_EQ(s.transform_lengths(), (std::array<int, 3>{10, 24, 8}));
+  expect_matches_direct({Boundary::Unbounded, Boundary::Unbounded, Boundary::Unbounded},
+                        GreenKernel::Hej6, g);
+  expect_matches_direct({Boundary::Periodic, Boundary::Unbounded, Boundary::Unbounded},
+                        GreenKernel::Hej4, g);
+}
+
 TEST(PoissonSolver, OnePeriodicAxisEqualsDirectSummation) {
   for (int p = 0; p < 3; ++p) {
     std::array<Boundary, 3> bc{Boundary::Unbounded, Boundary::Unbounded, Boundary::Unbounded};
@@ -158,6 +171,77 @@ TEST(PoissonSolver, TwoAndThreePeriodicAxesEqualDirectSummation) {
                         GreenKernel::Hej2);
   expect_matches_direct({Boundary::Periodic, Boundary::Periodic, Boundary::Periodic},
                         GreenKernel::Hej6);
+}
+
+TEST(PoissonSolver, FftLengthIsTheSmallestEven7SmoothLengthAtLeast2n) {
+  EXPECT_EQ(fft_length(98), 196);  // 2^2 7^2
+  EXPECT_EQ(fft_length(37), 80);   // 74 = 2 * 37
+  EXPECT_EQ(fft_length(31), 64);   // 62 = 2 * 31
+  EXPECT_EQ(fft_length(1), 2);
+  EXPECT_EQ(fft_length(11), 24);  // 22 = 2 * 11
+  EXPECT_EQ(fft_length(64), 128);
+  for (int n = 1; n < 600; ++n) {
+    const int m = fft_length(n);
+    EXPECT_EQ(m % 2, 0);
+    EXPECT_GE(m, 2 * n);
+    EXPECT_LE(m, 2 * n + n / 4 + 2);  // 7-smooth numbers are dense (gaps < 12 % here)
+  }
+}
+
+// The padded solve (fft_length) is the same linear convolution as the exact doubling 2n: on odd
+// grids, fully unbounded and mixed, velocity, stream function and scalar agree to round-off.
+TEST(PoissonSolver, FftFriendlyPaddingEqualsExactDoubling) {
+  struct Case {
+    std::array<int, 3> n;
+    std::array<Boundary, 3> bc;
+  };
+  const Boundary U = Boundary::Unbounded, P = Boundary::Periodic;
+  const Case cases[] = {{{13, 11, 17}, {U, U, U}},
+                        {{37, 9, 31}, {U, P, U}},
+                        {{19, 23, 10}, {P, U, P}},
+                        {{23, 16, 29}, {U, U, P}}};
+  for (const Case& cs : cases) {
+    Grid g;
+    g.n = cs.n;
+    g.h = 0.05;
+    PoissonOptions padded, exact;
+    padded.bc = exact.bc = cs.bc;
+    exact.fft_friendly = false;
+    PoissonSolver a(g, padded), b(g, exact);
+    bool differs = false;
+    for (int d = 0; d < 3; ++d) differs |= a.transform_lengths()[d] != b.transform_lengths()[d];
+    EXPECT_TRUE(differs);  // each case pads at least one axis beyond 2n
+    VectorField w;
+    random_field(w, g.size(), 11);
+    ScalarField f{w.c[1]}, fa = make_scalar_field(g), fb = make_scalar_field(g);
+    VectorField ua = make_vector_field(g), ub = make_vector_field(g);
+    auto max_rel = [](const std::vector<double>& x, const std::vector<double>& y) {
+      double d = 0.0, s = 0.0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        d = std::max(d, std::abs(x[i] - y[i]));
+        s = std::max(s, std::abs(y[i]));
+      }
+      return d / s;
+    };
+    // Both evaluate the same finite sums through FFTs of different lengths: round-off, a few
+    // 1e-16 times log2(M) per transform relative to the field's maximum.
+    constexpr double kTol = 1e-12;
+    double err_u = 0.0, err_psi = 0.0;
+    a.velocity(w, ua);
+    b.velocity(w, ub);
+    for (int c = 0; c < 3; ++c) err_u = std::max(err_u, max_rel(ua.c[c], ub.c[c]));
+    a.streamfunction(w, ua);
+    b.streamfunction(w, ub);
+    for (int c = 0; c < 3; ++c) err_psi = std::max(err_psi, max_rel(ua.c[c], ub.c[c]));
+    a.scalar(f, fa);
+    b.scalar(f, fb);
+    const double err_phi = max_rel(fa.v, fb.v);
+    std::printf("n %d %d %d: max rel diff u %.2e psi %.2e phi %.2e\n", g.n[0], g.n[1], g.n[2],
+                err_u, err_psi, err_phi);
+    EXPECT_LT(err_u, kTol);
+    EXPECT_LT(err_psi, kTol);
+    EXPECT_LT(err_phi, kTol);
+  }
 }
 
 TEST(PoissonSolver, IsDeterministic) {

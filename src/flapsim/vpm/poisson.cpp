@@ -3,7 +3,8 @@
 // the lines known to be zero (the padded half of the source, the padded half of the output).
 //
 // Spectral layout (per component, x fastest): X = M0/2+1 complex values along x (r2c), M1 along
-// y, M2 along z, where M = 2n on an unbounded axis and n on a periodic one. The Green's spectra
+// y, M2 along z, where M >= 2n (even) on an unbounded axis and n on a periodic one (poisson.hpp,
+// "Padded length"). The Green's spectra
 // are even (G) or odd along one axis (grad G) in every index, so they are stored "folded":
 // F_d = M_d/2+1 real values per axis, looked up at min(m, M-m) with the sign of m for the odd ones.
 #include "flapsim/vpm/poisson.hpp"
@@ -44,7 +45,20 @@ struct Plans {
 
 constexpr int kZChunk = 32;  // columns per z chunk: 256 x 32 x 3 x 16 B = 393 KB at n = 128
 
+bool is_7_smooth(int m) {
+  for (int p : {2, 3, 5, 7})
+    while (m % p == 0) m /= p;
+  return m == 1;
+}
+
 }  // namespace
+
+int fft_length(int n) {
+  FLAPSIM_CHECK(n >= 1, "fft_length: n must be >= 1");
+  int m = 2 * n;
+  while (!is_7_smooth(m)) m += 2;
+  return m;
+}
 
 int order(GreenKernel k) {
   switch (k) {
@@ -111,7 +125,8 @@ PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt
     n[d] = g.n[d];
     unb[d] = o.bc[d] == Boundary::Unbounded;
     FLAPSIM_CHECK(n[d] >= (unb[d] ? 2 : 1), "PoissonSolver: too few nodes on an axis");
-    M[d] = unb[d] ? 2 * n[d] : n[d];
+    const bool pad = o.fft_friendly && o.curl == CurlMethod::GreenGradient;
+    M[d] = unb[d] ? (pad ? fft_length(n[d]) : 2 * n[d]) : n[d];
     F[d] = M[d] / 2 + 1;
     fold[d].resize(M[d]);
     sgn[d].resize(M[d]);
@@ -230,12 +245,12 @@ void PoissonSolver::Impl::build_green() {
         for (int d = 0; d < 3; ++d)
           if (!S[d].empty()) S[d][id] = r > 0.0 ? xs[d] / r * gs.dg_dr * scale : 0.0;
       }
-  // Transforms along the unbounded axes: REDFT00 (length n+1) is the DFT of the even extension
-  // of length 2n; RODFT00 on entries 1..n-1 that of the odd one (F_m = -i Y_{m-1}).
+  // Transforms along the unbounded axes: REDFT00 (length M/2+1) is the DFT of the even extension
+  // of length M; RODFT00 on entries 1..M/2-1 that of the odd one (F_m = -i Y_{m-1}).
   const std::array<int, 3> stride{1, F[0], F[0] * F[1]};
   auto transform = [&](std::vector<double>& a, int axis, bool odd) {
     int o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
-    fftw_iodim dim{odd ? n[axis] - 1 : n[axis] + 1, stride[axis], stride[axis]};
+    fftw_iodim dim{odd ? F[axis] - 2 : F[axis], stride[axis], stride[axis]};
     fftw_iodim hm[2] = {{F[o1], stride[o1], stride[o1]}, {F[o2], stride[o2], stride[o2]}};
     if (dim.n < 1) return;
     fftw_r2r_kind kind = odd ? FFTW_RODFT00 : FFTW_REDFT00;
@@ -259,13 +274,13 @@ void PoissonSolver::Impl::build_green() {
     if (S[c].empty()) continue;
     for (int d = 0; d < 3; ++d)
       if (unb[d]) transform(S[c], d, d == c);
-    // F = i sgn(m) S with S = -Y; the folded entries m = 0 and m = n are zero (odd).
+    // F = i sgn(m) S with S = -Y; the folded entries m = 0 and m = M/2 are zero (odd).
     for (double& v : S[c]) v = -v;
     for (int f2 = 0; f2 < F[2]; ++f2)
       for (int f1 = 0; f1 < F[1]; ++f1)
         for (int f0 = 0; f0 < F[0]; ++f0) {
           const int f[3] = {f0, f1, f2};
-          if (f[c] == 0 || f[c] == n[c]) S[c][gidx(f0, f1, f2)] = 0.0;
+          if (f[c] == 0 || f[c] == F[c] - 1) S[c][gidx(f0, f1, f2)] = 0.0;
         }
   }
   // Remaining gradient spectra: i k G along periodic axes (and along all axes for the
@@ -356,6 +371,7 @@ PoissonSolver::PoissonSolver(PoissonSolver&&) noexcept = default;
 PoissonSolver& PoissonSolver::operator=(PoissonSolver&&) noexcept = default;
 const Grid& PoissonSolver::grid() const { return impl_->grid; }
 const PoissonOptions& PoissonSolver::options() const { return impl_->opt; }
+std::array<int, 3> PoissonSolver::transform_lengths() const { return impl_->M; }
 
 namespace {
 void check_size(const std::vector<double>& v, std::size_t n, const char* what) {

@@ -1,8 +1,8 @@
 // FFT Poisson solver of the vortex particle-mesh method (paper section 2.2, eq. 4).
 //
 // Solves lap(psi) = -omega on a Grid (grid.hpp) with, per axis, either
-//   - Unbounded: free space, by Hockney-Eastwood domain doubling (the axis is padded to 2n
-//     nodes and the source is convolved with the free-space Green's function);
+//   - Unbounded: free space, by Hockney-Eastwood domain doubling (the axis is zero-padded to
+//     M >= 2n nodes and the source is convolved with the free-space Green's function);
 //   - Periodic: period L = n*h, spectral along that axis.
 // Mixed cases use, for each Fourier mode kappa of the periodic axes, the Green's function of
 // (lap_u - kappa^2) in the remaining unbounded axes (3-D: erf/r type; 2-D: K0 for kappa > 0,
@@ -19,6 +19,16 @@
 // spectral ik x psi^ and avoids both the O(h^2) error of finite differences and the Gibbs error
 // that ik produces on the doubled (non-periodic) domain; along periodic axes it is exactly ik.
 // CurlMethod::Spectral (i k x psi^ on the padded domain) is kept for comparison.
+//
+// Padded length M of an unbounded axis (fft_length). The circular convolution of length M equals
+// the linear one on the n output nodes as soon as M >= 2n - 1 (offsets i - j span -(n-1)..n-1
+// and never wrap onto each other), whatever the kernel holds at the offsets n..M-n; the kernel
+// is sampled there too (even extension, |offset| up to M/2). So M is free: by default the
+// smallest even M >= 2n whose prime factors are 2, 3, 5, 7 (FFTW has codelets for them; 2n with
+// a large prime factor, e.g. 74 = 2 * 37, runs FFTW's generic, much slower, loops). The
+// result is the same linear convolution, to round-off; PoissonOptions::fft_friendly = false
+// keeps M = 2n (the reference the tests compare with). CurlMethod::Spectral differentiates the
+// M-periodic extension, whose answer depends on M: it always uses M = 2n. Periodic axes: M = n.
 //
 // Life cycle: the constructor plans the FFTs (FFTW) and builds the Green's spectra once;
 // velocity/streamfunction/scalar then allocate nothing. Threads: OpenMP over z-planes (copy,
@@ -54,7 +64,12 @@ struct PoissonOptions {
   CurlMethod curl = CurlMethod::GreenGradient;
   FftPlanner planner = FftPlanner::Estimate;  // bit-identical across runs; Measure: faster
   int threads = 0;                            // FFT threads; 0 = omp_get_max_threads()
+  bool fft_friendly = true;  // unbounded axes padded to fft_length(n) instead of exactly 2n
 };
+
+/// Padded FFT length of an unbounded axis of n nodes: the smallest even M >= 2n whose prime
+/// factors are 2, 3, 5, 7 (header comment).
+int fft_length(int n);
 
 /// Convergence order of a kernel (2, 4, 6, 8).
 int order(GreenKernel k);
@@ -81,6 +96,8 @@ class PoissonSolver {
 
   const Grid& grid() const;
   const PoissonOptions& options() const;
+  /// Transform lengths M per axis: fft_length(n) or 2n on unbounded axes, n on periodic ones.
+  std::array<int, 3> transform_lengths() const;
 
  private:
   struct Impl;
