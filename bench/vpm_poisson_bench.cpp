@@ -62,6 +62,11 @@ void run(benchmark::State& state, What what, GreenKernel kernel, CurlMethod curl
   sample(
       g, [&](const Vec3& x) { return blob.omega(x); }, w);
   ScalarField f{w.c[0]}, phi = make_scalar_field(g);
+  // One untimed solve: the benchmark measures the solve as the VPM step repeats it.
+  if (what == What::Scalar)
+    solver.scalar(f, phi);
+  else
+    solver.velocity(w, u);
   const double cpu0 = process_cpu_s();
   for (auto _ : state) {
     switch (what) {

@@ -11,9 +11,11 @@
 
 #include <fftw3.h>
 #include <omp.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 
@@ -44,6 +46,27 @@ struct Plans {
 };
 
 constexpr int kZChunk = 32;  // columns per z chunk: 256 x 32 x 3 x 16 B = 393 KB at n = 128
+
+// The FFT buffer: 2 MiB aligned and advised as transparent huge pages (Linux), then zeroed by
+// the solver's threads. Touching every page here moves the page faults of the first solve (one
+// per 4 KiB page, ~1e5 for a 128^3 velocity buffer, more than the solve itself on a virtual
+// machine) into the set-up; huge pages cut their number 512-fold and the TLB misses of the z
+// transforms, whose consecutive elements lie a plane (~0.5 MiB at 128^3) apart.
+constexpr std::size_t kHugePage = std::size_t(1) << 21;
+
+fftw_complex* alloc_buffer(std::size_t count, int nthreads) {
+  const std::size_t bytes = (count * sizeof(fftw_complex) + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, bytes);
+  FLAPSIM_CHECK(p != nullptr, "PoissonSolver: out of memory for the FFT buffer");
+#ifdef MADV_HUGEPAGE
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without THP the buffer uses small pages
+#endif
+  char* c = static_cast<char*>(p);
+  const long pages = long(bytes / kHugePage);
+#pragma omp parallel for schedule(static) num_threads(nthreads)
+  for (long q = 0; q < pages; ++q) std::memset(c + q * kHugePage, 0, kHugePage);
+  return static_cast<fftw_complex*>(p);
+}
 
 bool is_7_smooth(int m) {
   for (int p : {2, 3, 5, 7})
@@ -145,8 +168,7 @@ PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt
   ncplx = P * std::size_t(M[2]);
   if ((ncplx * sizeof(fftw_complex)) % 4096 < 256) ncplx += 4;
   nthreads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  buf = fftw_alloc_complex(3 * ncplx);
-  FLAPSIM_CHECK(buf != nullptr, "PoissonSolver: out of memory for the FFT buffer");
+  buf = alloc_buffer(3 * ncplx, nthreads);
   {
     init_fftw_threads();
     std::lock_guard<std::mutex> lock(fftw_mutex());
@@ -163,7 +185,7 @@ PoissonSolver::Impl::~Impl() {
   for (Plans* p : {&p3, &p1})
     for (fftw_plan q : {p->fx, p->fy, p->by, p->bx, p->zf, p->zb, p->zf_rem, p->zb_rem})
       if (q) fftw_destroy_plan(q);
-  fftw_free(buf);
+  std::free(buf);
 }
 
 void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
