@@ -2,8 +2,9 @@
 // (the domain is doubled to (2n)^3), on 1 and 2 threads: the 3-component velocity (the solve
 // the VPM step uses), the 3-component stream function and the scalar solve. Counters: ns per
 // grid point, process CPU time per solve (all threads), peak resident memory of the process
-// (getrusage), and the relative L2/max velocity errors on the compact C-infinity bump of
-// validation/poisson_fields.hpp (the accuracy of that run).
+// (getrusage), the bytes the solver holds per grid node (PoissonSolver::bytes), and the relative
+// L2/max velocity errors on the compact C-infinity bump of validation/poisson_fields.hpp (the
+// accuracy of that run).
 //
 // BM_BirdGrid_Velocity: the velocity solve on the default coupled run's flow grid (98 x 37 x 31
 // nodes, h = 5 cm, unbounded, Estimate plans as the run), with the FFT-friendly padding
@@ -89,6 +90,7 @@ void run(benchmark::State& state, What what, GreenKernel kernel, CurlMethod curl
   state.counters["ns_per_point"] = benchmark::Counter(
       points * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["peak_rss_MiB"] = peak_rss_mib();
+  state.counters["solver_B_per_node"] = double(solver.bytes()) / double(g.size());
   if (what == What::Velocity) {
     sample(
         g, [&](const Vec3& x) { return blob.velocity(x); }, uref);
@@ -134,6 +136,7 @@ void BM_BirdGrid_Velocity(benchmark::State& state) {
   }
   const auto M = solver.transform_lengths();
   state.counters["M_points"] = double(M[0]) * M[1] * M[2];
+  state.counters["solver_B_per_node"] = double(solver.bytes()) / double(g.size());
   state.counters["ns_per_point"] =
       benchmark::Counter(double(g.size()) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
                                                       benchmark::Counter::kInvert);

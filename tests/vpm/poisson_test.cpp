@@ -244,6 +244,23 @@ TEST(PoissonSolver, FftFriendlyPaddingEqualsExactDoubling) {
   }
 }
 
+TEST(PoissonSolver, BytesCountTheBufferAndTheSpectra) {
+  Grid g;
+  g.n = {32, 20, 12};
+  g.h = 0.1;
+  PoissonOptions o;
+  o.bc[2] = Boundary::Periodic;
+  const PoissonSolver s(g, o);
+  const auto M = s.transform_lengths();  // 64 x 40 x 12
+  const double m = double(M[0]) * M[1] * M[2];
+  // Buffer 3 (M0/2+1) M1 M2 complex values (+ one cache line per plane), four folded spectra of
+  // (M0/2+1)(M1/2+1)(M2/2+1) doubles, rounded up to a 2 MiB page.
+  const double buffer = 48.0 * (M[0] / 2 + 1) * M[1] * M[2];
+  const double spectra = 32.0 * (M[0] / 2 + 1) * (M[1] / 2 + 1) * (M[2] / 2 + 1);
+  EXPECT_GE(double(s.bytes()), buffer + spectra);
+  EXPECT_LT(double(s.bytes()), buffer + spectra + 0.01 * m + 2.0 * (1 << 20));
+}
+
 TEST(PoissonSolver, IsDeterministic) {
   const Grid g = small_grid();
   VectorField w;

@@ -54,8 +54,12 @@ constexpr int kZChunk = 32;  // columns per z chunk: 256 x 32 x 3 x 16 B = 393 K
 // transforms, whose consecutive elements lie a plane (~0.5 MiB at 128^3) apart.
 constexpr std::size_t kHugePage = std::size_t(1) << 21;
 
+std::size_t buffer_bytes(std::size_t count) {  // rounded up to whole huge pages
+  return (count * sizeof(fftw_complex) + kHugePage - 1) / kHugePage * kHugePage;
+}
+
 fftw_complex* alloc_buffer(std::size_t count, int nthreads) {
-  const std::size_t bytes = (count * sizeof(fftw_complex) + kHugePage - 1) / kHugePage * kHugePage;
+  const std::size_t bytes = buffer_bytes(count);
   void* p = std::aligned_alloc(kHugePage, bytes);
   FLAPSIM_CHECK(p != nullptr, "PoissonSolver: out of memory for the FFT buffer");
 #ifdef MADV_HUGEPAGE
@@ -394,6 +398,16 @@ PoissonSolver& PoissonSolver::operator=(PoissonSolver&&) noexcept = default;
 const Grid& PoissonSolver::grid() const { return impl_->grid; }
 const PoissonOptions& PoissonSolver::options() const { return impl_->opt; }
 std::array<int, 3> PoissonSolver::transform_lengths() const { return impl_->M; }
+
+std::size_t PoissonSolver::bytes() const {
+  const Impl& m = *impl_;
+  std::size_t b = buffer_bytes(3 * m.ncplx) + sizeof(Impl);
+  b += m.G.capacity() * sizeof(double);
+  for (int d = 0; d < 3; ++d)
+    b += m.S[d].capacity() * sizeof(double) + m.fold[d].capacity() * sizeof(int) +
+         m.sgn[d].capacity() * sizeof(double);
+  return b;
+}
 
 namespace {
 void check_size(const std::vector<double>& v, std::size_t n, const char* what) {
