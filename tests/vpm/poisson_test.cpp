@@ -249,16 +249,19 @@ TEST(PoissonSolver, BytesCountTheBufferAndTheSpectra) {
   g.n = {32, 20, 12};
   g.h = 0.1;
   PoissonOptions o;
-  o.bc[2] = Boundary::Periodic;
+  o.bc[1] = Boundary::Periodic;
+  o.threads = 2;
   const PoissonSolver s(g, o);
-  const auto M = s.transform_lengths();  // 64 x 40 x 12
-  const double m = double(M[0]) * M[1] * M[2];
-  // Buffer 3 (M0/2+1) M1 M2 complex values (+ one cache line per plane), four folded spectra of
-  // (M0/2+1)(M1/2+1)(M2/2+1) doubles, rounded up to a 2 MiB page.
-  const double buffer = 48.0 * (M[0] / 2 + 1) * M[1] * M[2];
-  const double spectra = 32.0 * (M[0] / 2 + 1) * (M[1] / 2 + 1) * (M[2] / 2 + 1);
+  const auto M = s.transform_lengths();  // 64 x 20 x 24
+  const std::array<double, 3> F{M[0] / 2 + 1.0, M[1] / 2 + 1.0, M[2] / 2 + 1.0};
+  // Buffer: 3 components of (M0/2+1) M1 n2 complex values (the padded z planes live only in the
+  // per-thread scratch of 3 x 16 columns of M2 values) plus one cache line per plane, rounded up
+  // to a 2 MiB page; four folded spectra of F0 F1 F2 doubles.
+  const double buffer = 48.0 * F[0] * M[1] * g.n[2];
+  const double scratch = 2 * 48.0 * 16 * (M[2] + 4);
+  const double spectra = 32.0 * F[0] * F[1] * F[2];
   EXPECT_GE(double(s.bytes()), buffer + spectra);
-  EXPECT_LT(double(s.bytes()), buffer + spectra + 0.01 * m + 2.0 * (1 << 20));
+  EXPECT_LT(double(s.bytes()), buffer + spectra + scratch + 16384 + 2.0 * (1 << 20));
 }
 
 TEST(PoissonSolver, IsDeterministic) {

@@ -3,8 +3,10 @@
 // the lines known to be zero (the padded half of the source, the padded half of the output).
 //
 // Spectral layout (per component, x fastest): X = M0/2+1 complex values along x (r2c), M1 along
-// y, M2 along z, where M >= 2n (even) on an unbounded axis and n on a periodic one (poisson.hpp,
-// "Padded length"). The Green's spectra
+// y, n2 planes along z, where M >= 2n (even) on an unbounded axis and n on a periodic one
+// (poisson.hpp, "Padded length"). The z transforms (length M2) run on a per-thread contiguous
+// copy of a chunk of (kx, ky) columns, zero-padded there, so the buffer never holds the padded
+// z planes, and only the planes k < n2 are copied back. The Green's spectra
 // are even (G) or odd along one axis (grad G) in every index, so they are stored "folded":
 // F_d = M_d/2+1 real values per axis, looked up at min(m, M-m) with the sign of m for the odd ones.
 #include "flapsim/vpm/poisson.hpp"
@@ -40,12 +42,17 @@ void init_fftw_threads() {
 
 struct Plans {
   fftw_plan fx = nullptr, fy = nullptr, by = nullptr, bx = nullptr;  // x (r2c/c2r) and y passes
-  // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) with
+  // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) on a
+  // per-thread scratch (column c of component q at q * kZChunk * D + c * D, contiguous) with
   // single-threaded plans, so that forward z, the multiply and backward z stay in cache.
   fftw_plan zf = nullptr, zb = nullptr, zf_rem = nullptr, zb_rem = nullptr;
 };
 
-constexpr int kZChunk = 32;  // columns per z chunk: 256 x 32 x 3 x 16 B = 393 KB at n = 128
+// Columns per z chunk: 3 x 16 x 260 x 16 B = 200 KB of scratch per thread at n = 128 (L2).
+constexpr int kZChunk = 16;
+
+// Pads a stride of m complex values off a multiple of 4 KiB (cache-set aliasing, see the ctor).
+std::size_t unaliased(std::size_t m) { return (m * sizeof(fftw_complex)) % 4096 < 256 ? m + 4 : m; }
 
 // The FFT buffer: 2 MiB aligned and advised as transparent huge pages (Linux), then zeroed by
 // the solver's threads. Touching every page here moves the page faults of the first solve (one
@@ -123,9 +130,12 @@ struct PoissonSolver::Impl {
   std::array<bool, 3> unb{};
   std::size_t X = 0, ncplx = 0;  // complex length along x; complex values per component
   std::size_t P = 0;  // stride between z-planes (complex values): X * M1 + padding (see ctor)
-  fftw_complex* buf = nullptr;           // 3 * ncplx
-  std::vector<double> G;                 // folded Green's spectrum (scale included)
-  std::array<std::vector<double>, 3> S;  // folded |d/dx_d G| spectra (scale included)
+  std::size_t D = 0;  // stride between the scratch columns of the z pass: M2 + padding
+  fftw_complex* buf = nullptr;         // 3 * ncplx
+  std::vector<fftw_complex*> scratch;  // per thread, 3 * kZChunk * D
+  // Folded spectra for the z pass, z fastest: G at zidx(f0, f1, f2), the three grad G spectra
+  // interleaved at 3 * zidx + d, so that a (kx, ky) column reads them as one stream.
+  std::vector<double> Gz, Sz;
   std::array<std::vector<int>, 3> fold;  // spectral index -> folded index, per axis
   std::array<std::vector<double>, 3>
       sgn;       // spectral index -> sign of the wavenumber (0 at 0/Nyquist)
@@ -140,6 +150,9 @@ struct PoissonSolver::Impl {
   template <class Mul>
   void z_pass(int ncomp, const Plans& p, const Mul& mul);
   void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
+  std::size_t zidx(int f0, int f1, int f2) const {
+    return std::size_t(f2) + std::size_t(F[2]) * (std::size_t(f0) + std::size_t(F[0]) * f1);
+  }
   std::size_t gidx(int f0, int f1, int f2) const {
     return std::size_t(f0) + std::size_t(F[0]) * (std::size_t(f1) + std::size_t(F[1]) * f2);
   }
@@ -167,12 +180,18 @@ PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt
   // the P * 16 bytes stride is a multiple of 4 KiB, so every element of a column maps to the
   // same cache set and the z pass thrashes the caches (a 128^3 solve took 5x longer than with
   // FFTW_MEASURE plans, which buffer). One cache line of padding per plane spreads them.
-  P = X * std::size_t(M[1]);
-  if ((P * sizeof(fftw_complex)) % 4096 < 256) P += 4;
-  ncplx = P * std::size_t(M[2]);
-  if ((ncplx * sizeof(fftw_complex)) % 4096 < 256) ncplx += 4;
+  P = unaliased(X * std::size_t(M[1]));
+  ncplx = unaliased(P * std::size_t(n[2]));
+  D = unaliased(std::size_t(M[2]));
   nthreads = o.threads > 0 ? o.threads : omp_get_max_threads();
   buf = alloc_buffer(3 * ncplx, nthreads);
+  scratch.resize(nthreads);  // each 64-byte aligned, as the plans require (made on scratch[0])
+  const std::size_t sb = (3 * kZChunk * D * sizeof(fftw_complex) + 63) / 64 * 64;
+  for (fftw_complex*& t : scratch) {
+    t = static_cast<fftw_complex*>(std::aligned_alloc(64, sb));
+    FLAPSIM_CHECK(t != nullptr, "PoissonSolver: out of memory for the z scratch");
+    std::memset(t, 0, sb);
+  }
   {
     init_fftw_threads();
     std::lock_guard<std::mutex> lock(fftw_mutex());
@@ -190,6 +209,7 @@ PoissonSolver::Impl::~Impl() {
     for (fftw_plan q : {p->fx, p->fy, p->by, p->bx, p->zf, p->zb, p->zf_rem, p->zb_rem})
       if (q) fftw_destroy_plan(q);
   std::free(buf);
+  for (fftw_complex* t : scratch) std::free(t);
 }
 
 void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
@@ -212,17 +232,18 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     p.fy = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
     p.by = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
   }
-  {  // z: chunks of kZChunk columns (single-threaded plans, executed by the OpenMP threads)
-    const int ps = int(P);
-    fftw_iodim dim{m2, ps, ps};
+  {  // z: chunks of kZChunk columns in the scratch (contiguous transforms, stride 1)
+    const int d = int(D), cs = kZChunk * d;
+    fftw_iodim dim{m2, 1, 1};
     const int columns = x * m1, rem = columns % kZChunk;
-    fftw_iodim hm[2] = {{std::min(kZChunk, columns), 1, 1}, {ncomp, nc, nc}};
-    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
-    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
+    fftw_iodim hm[2] = {{std::min(kZChunk, columns), d, d}, {ncomp, cs, cs}};
+    fftw_complex* t = scratch[0];
+    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_FORWARD, flags);
+    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_BACKWARD, flags);
     if (rem > 0 && columns > kZChunk) {
       hm[0].n = rem;
-      p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
-      p.zb_rem = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
+      p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_FORWARD, flags);
+      p.zb_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_BACKWARD, flags);
       FLAPSIM_CHECK(p.zf_rem && p.zb_rem, "PoissonSolver: FFTW planning failed");
     }
     fftw_plan_with_nthreads(nthreads);
@@ -235,6 +256,8 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
 // unbounded axes, wavenumber along periodic ones), then cosine (even) / sine (odd) transforms
 // along the unbounded axes give the folded spectra.
 void PoissonSolver::Impl::build_green() {
+  std::vector<double> G;                 // folded Green's spectrum (scale included), gidx
+  std::array<std::vector<double>, 3> S;  // folded |d/dx_d G| spectra (scale included), gidx
   const double h = grid.h, eps = opt.eps_over_h * h;
   const int ord = order(opt.kernel);
   int du = 0;
@@ -323,12 +346,21 @@ void PoissonSolver::Impl::build_green() {
           S[c][id] = dk * f[c] * G[id];
         }
   }
+  Gz.resize(nf);
+  Sz.resize(3 * nf);
+  for (int f2 = 0; f2 < F[2]; ++f2)
+    for (int f1 = 0; f1 < F[1]; ++f1)
+      for (int f0 = 0; f0 < F[0]; ++f0) {
+        const std::size_t id = gidx(f0, f1, f2), iz = zidx(f0, f1, f2);
+        Gz[iz] = G[id];
+        for (int c = 0; c < 3; ++c) Sz[3 * iz + c] = S[c][id];
+      }
 }
 
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
   const std::size_t x = X, m1 = M[1], plane = P;
 #pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (int k = 0; k < n[2]; ++k) {  // (the z padding is zeroed chunk by chunk in z_pass)
+  for (int k = 0; k < n[2]; ++k) {  // (the z padding is zeroed in the scratch of z_pass)
     for (int c = 0; c < ncomp; ++c) {
       fftw_complex* b = buf + c * ncplx;
       const double* src = in[c]->data();
@@ -346,15 +378,18 @@ void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncom
   }
 }
 
-// For each chunk of (kx, ky) columns: zero the z padding, forward z, mul(p0, len, i, j) on the
-// chunk (i, j: the kx, ky index of each column), backward z. Chunks are independent: static
-// OpenMP schedule, results independent of the thread count.
+// For each chunk of (kx, ky) columns: copy the planes k < n2 into the thread's scratch and zero
+// the padding there, forward z, mul(t, len, i, j) on the chunk (t: the scratch, column c of
+// component q at t + q * kZChunk * D + c * D; i, j: the kx, ky index of each column), backward
+// z, copy the planes k < n2 back. Chunks are independent: static OpenMP schedule, results
+// independent of the thread count.
 template <class Mul>
 void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
-  const std::size_t x = X, plane = P;
+  const std::size_t x = X, plane = P, d = D, cs = kZChunk * D, n2 = n[2], m2 = M[2];
   const long columns = long(X * std::size_t(M[1])), chunks = (columns + kZChunk - 1) / kZChunk;
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (long q = 0; q < chunks; ++q) {
+    fftw_complex* t = scratch[omp_get_thread_num()];
     const std::size_t p0 = std::size_t(q) * kZChunk;
     const int len = int(std::min<long>(kZChunk, columns - long(p0)));
     const bool full = len == kZChunk || columns <= kZChunk;
@@ -363,13 +398,30 @@ void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
       ii[c] = int((p0 + c) % x);
       jj[c] = int((p0 + c) / x);
     }
-    for (int c = 0; c < ncomp; ++c)
-      for (int k = n[2]; k < M[2]; ++k)
-        std::memset(buf + c * ncplx + p0 + plane * k, 0, sizeof(fftw_complex) * len);
-    fftw_complex* b = buf + p0;
-    fftw_execute_dft(full ? p.zf : p.zf_rem, b, b);
-    mul(p0, len, ii, jj);
-    fftw_execute_dft(full ? p.zb : p.zb_rem, b, b);
+    for (int c = 0; c < ncomp; ++c) {
+      const fftw_complex* b = buf + c * ncplx + p0;
+      fftw_complex* tc = t + c * cs;
+      for (std::size_t k = 0; k < n2; ++k)
+        for (int l = 0; l < len; ++l) {
+          tc[l * d + k][0] = b[plane * k + l][0];
+          tc[l * d + k][1] = b[plane * k + l][1];
+        }
+      if (m2 > n2)
+        for (int l = 0; l < len; ++l)
+          std::memset(tc + l * d + n2, 0, sizeof(fftw_complex) * (m2 - n2));
+    }
+    fftw_execute_dft(full ? p.zf : p.zf_rem, t, t);
+    mul(t, len, ii, jj);
+    fftw_execute_dft(full ? p.zb : p.zb_rem, t, t);
+    for (int c = 0; c < ncomp; ++c) {
+      fftw_complex* b = buf + c * ncplx + p0;
+      const fftw_complex* tc = t + c * cs;
+      for (std::size_t k = 0; k < n2; ++k)
+        for (int l = 0; l < len; ++l) {
+          b[plane * k + l][0] = tc[l * d + k][0];
+          b[plane * k + l][1] = tc[l * d + k][1];
+        }
+    }
   }
 }
 
@@ -402,10 +454,10 @@ std::array<int, 3> PoissonSolver::transform_lengths() const { return impl_->M; }
 std::size_t PoissonSolver::bytes() const {
   const Impl& m = *impl_;
   std::size_t b = buffer_bytes(3 * m.ncplx) + sizeof(Impl);
-  b += m.G.capacity() * sizeof(double);
+  b += m.scratch.size() * 3 * kZChunk * m.D * sizeof(fftw_complex);
+  b += (m.Gz.capacity() + m.Sz.capacity()) * sizeof(double);
   for (int d = 0; d < 3; ++d)
-    b += m.S[d].capacity() * sizeof(double) + m.fold[d].capacity() * sizeof(int) +
-         m.sgn[d].capacity() * sizeof(double);
+    b += m.fold[d].capacity() * sizeof(int) + m.sgn[d].capacity() * sizeof(double);
   return b;
 }
 
@@ -424,21 +476,20 @@ void PoissonSolver::velocity(const VectorField& omega, VectorField& u) {
   }
   const std::vector<double>* in[3] = {&omega.c[0], &omega.c[1], &omega.c[2]};
   m.forward(in, 3, m.p3);
-  fftw_complex* w0 = m.buf;
-  fftw_complex* w1 = m.buf + m.ncplx;
-  fftw_complex* w2 = m.buf + 2 * m.ncplx;
-  const std::size_t plane = m.P;
-  m.z_pass(3, m.p3, [&](std::size_t p0, int len, const int* ii, const int* jj) {
-    for (int k = 0; k < m.M[2]; ++k) {
-      const int f2 = m.fold[2][k];
-      const double s2 = m.sgn[2][k];
-      for (int c = 0; c < len; ++c) {
-        // K = i (s0 S0, s1 S1, s2 S2);  u^ = K x w^
-        const int i = ii[c], j = jj[c];
-        const std::size_t g = m.gidx(i, m.fold[1][j], f2);
-        const double k0 = m.sgn[0][i] * m.S[0][g], k1 = m.sgn[1][j] * m.S[1][g],
-                     k2 = s2 * m.S[2][g];
-        const std::size_t id = p0 + c + plane * k;
+  const std::size_t d = m.D, cs = kZChunk * m.D;
+  m.z_pass(3, m.p3, [&](fftw_complex* t, int len, const int* ii, const int* jj) {
+    fftw_complex* w0 = t;
+    fftw_complex* w1 = t + cs;
+    fftw_complex* w2 = t + 2 * cs;
+    for (int c = 0; c < len; ++c) {
+      // K = i (s0 S0, s1 S1, s2 S2);  u^ = K x w^
+      const int i = ii[c], j = jj[c];
+      const double s0 = m.sgn[0][i], s1 = m.sgn[1][j];
+      const double* Sc = m.Sz.data() + 3 * m.zidx(i, m.fold[1][j], 0);
+      for (int k = 0; k < m.M[2]; ++k) {
+        const double* g = Sc + 3 * m.fold[2][k];
+        const double k0 = s0 * g[0], k1 = s1 * g[1], k2 = m.sgn[2][k] * g[2];
+        const std::size_t id = c * d + k;
         const double ar = w0[id][0], ai = w0[id][1];
         const double br = w1[id][0], bi = w1[id][1];
         const double cr = w2[id][0], ci = w2[id][1];
@@ -483,21 +534,19 @@ void PoissonSolver::scalar(const ScalarField& f, ScalarField& phi) {
 }
 
 void PoissonSolver::Impl::multiply_green(int ncomp, double factor) {
-  const std::size_t plane = P;
+  const std::size_t d = D, cs = kZChunk * D;
   const Plans& p = ncomp == 3 ? p3 : p1;
-  z_pass(ncomp, p, [&](std::size_t p0, int len, const int* ii, const int* jj) {
-    for (int c = 0; c < ncomp; ++c) {
-      fftw_complex* w = buf + c * ncplx;
-      for (int k = 0; k < M[2]; ++k) {
-        const int f2 = fold[2][k];
-        for (int q = 0; q < len; ++q) {
-          const double g = factor * G[gidx(ii[q], fold[1][jj[q]], f2)];
-          fftw_complex& v = w[p0 + q + plane * k];
-          v[0] *= g;
-          v[1] *= g;
+  z_pass(ncomp, p, [&](fftw_complex* t, int len, const int* ii, const int* jj) {
+    for (int c = 0; c < ncomp; ++c)
+      for (int q = 0; q < len; ++q) {
+        const double* Gq = Gz.data() + zidx(ii[q], fold[1][jj[q]], 0);
+        fftw_complex* w = t + c * cs + q * d;
+        for (int k = 0; k < M[2]; ++k) {
+          const double g = factor * Gq[fold[2][k]];
+          w[k][0] *= g;
+          w[k][1] *= g;
         }
       }
-    }
   });
 }
 

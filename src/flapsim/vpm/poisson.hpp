@@ -99,12 +99,12 @@ class PoissonSolver {
   const PoissonOptions& options() const;
   /// Transform lengths M per axis: fft_length(n) or 2n on unbounded axes, n on periodic ones.
   std::array<int, 3> transform_lengths() const;
-  /// Bytes the solver holds [B]: the FFT buffer (3 components of X * M1 * M2 complex values,
-  /// plane-padded, rounded up to 2 MiB pages) and the folded Green's spectra (G and the three
-  /// grad G, F0 * F1 * F2 doubles each), plus its index tables; FFTW's plans (a few KiB) are not
-  /// counted. About 24 M0 M1 M2 (buffer) + 4 M0 M1 M2 (spectra) bytes, M the transform lengths:
-  /// ~224 B per grid node when all three axes are doubled. Divide by grid().size() for bytes
-  /// per node.
+  /// Bytes the solver holds [B]: the FFT buffer (3 components of (M0/2+1) M1 n2 complex values,
+  /// plane-padded, rounded up to 2 MiB pages; the padded z planes exist only in the z pass's
+  /// per-thread scratch, counted too) and the folded Green's spectra (G and the three grad G,
+  /// (M0/2+1)(M1/2+1)(M2/2+1) doubles each), plus index tables; FFTW's plans (a few KiB) are
+  /// not counted. About 24 M0 M1 n2 + 4 M0 M1 M2 bytes: ~128 B per grid node when all three
+  /// axes are doubled. Divide by grid().size() for bytes per node.
   std::size_t bytes() const;
 
  private:
