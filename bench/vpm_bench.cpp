@@ -24,6 +24,8 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "flapsim/vpm/interp.hpp"
 #include "flapsim/vpm/poisson.hpp"
@@ -98,6 +100,19 @@ void set_counters(benchmark::State& state, int n) {
   state.counters["time_per_point"] = benchmark::Counter(
       points, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["peak_MiB"] = peak_rss_mib();
+  state.counters["peak_B_per_point"] = peak_rss_mib() * 1024.0 * 1024.0 / points;
+}
+
+// The step's split (VpmSolver::times()) over the timed steps: ms per step of each part.
+void set_part_counters(benchmark::State& state, const VpmTimes& before, const VpmTimes& after) {
+  const double steps = double(state.iterations());
+  std::vector<std::pair<const char*, double>> b;
+  before.for_each([&](const char* name, const VpmTimes::Part& p) { b.emplace_back(name, p.s); });
+  std::size_t i = 0;
+  after.for_each([&](const char* name, const VpmTimes::Part& p) {
+    const double ms = 1e3 * (p.s - b[i++].second) / steps;
+    if (ms > 0) state.counters[std::string("ms_") + name] = ms;
+  });
 }
 
 void BM_PoissonVelocity(benchmark::State& state) {
@@ -120,12 +135,15 @@ void BM_Rk3Step(benchmark::State& state) {
   auto s = warm_solver(n, static_cast<int>(state.range(1)));
   VectorField u = make_vector_field(s->grid());
   double step_s = 0.0, solves_s = 0.0;
+  const VpmTimes before = s->times();
+  VpmTimes after;
   for (auto _ : state) {
     const auto t0 = clock::now();
     const Diagnostics& d = s->step(kDt);
     benchmark::DoNotOptimize(d.enstrophy);
     const auto t1 = clock::now();
     state.PauseTiming();
+    after = s->times();  // (the baseline solves below are outside the solver's timers)
     const VectorField& w = s->vorticity();
     const auto t2 = clock::now();
     for (int r = 0; r < 3; ++r) s->poisson_solver().velocity(w, u);
@@ -139,6 +157,7 @@ void BM_Rk3Step(benchmark::State& state) {
   state.counters["solve_ms"] = 1e3 * solves_s / (3.0 * double(state.iterations()));
   state.counters["step_per_3solves"] = step_s / solves_s;
   set_counters(state, n);
+  set_part_counters(state, before, after);
 }
 
 // The parts of a step, each on its own (for the breakdown in docs/PERFORMANCE.md, "VPM"): the

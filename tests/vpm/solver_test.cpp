@@ -252,3 +252,30 @@ TEST(VpmSolver, OutflowZoneBudgetClosesWithAndWithoutRemeshing) {
     EXPECT_LT(r.lost[2], 0.5 * r.a0[2]) << "remesh every " << remesh;
   }
 }
+
+TEST(VpmSolver, TimesCountTheCallsOfEachPartOfTheStep) {
+  VpmOptions o = small_box();
+  o.reproject = false;
+  VpmSolver s(o);
+  s.add_vorticity_field(gaussian_ring(o.grid, ring()));
+  s.step(0.05);  // the wake is not yet solved: three stage solves
+  s.step(0.05);  // the first stage reuses the end-of-step solve: two
+  const VpmTimes& t = s.times();
+  EXPECT_EQ(t.step.calls, 2);
+  EXPECT_EQ(t.stage_solve.calls, 5);
+  EXPECT_EQ(t.m2p.calls, 6);
+  EXPECT_EQ(t.stretching.calls, 6);
+  EXPECT_EQ(t.rk_update.calls, 6);
+  EXPECT_EQ(t.p2m.calls, 3 + 2 + 2);  // stages (3, then 2) and each end of step
+  EXPECT_EQ(t.remesh.calls, 2);
+  EXPECT_EQ(t.wake_solve.calls, 2);
+  EXPECT_EQ(t.diagnostics.calls, 2);
+  EXPECT_EQ(t.edges.calls, 2);
+  EXPECT_EQ(t.reproject.calls, 0);
+  EXPECT_EQ(t.bound_solve.calls, 0);
+  EXPECT_EQ(t.sources.calls, 1);
+  std::vector<Vec3> u;
+  s.sample_velocity({Vec3::Zero()}, u);
+  EXPECT_EQ(s.times().sampling.calls, 1);
+  t.for_each([](const char* name, const VpmTimes::Part& p) { EXPECT_GE(p.s, 0.0) << name; });
+}

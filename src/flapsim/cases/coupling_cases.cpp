@@ -11,6 +11,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 
 #include "flapsim/cases/params.hpp"
 #include "flapsim/coupling/run.hpp"
@@ -127,7 +128,22 @@ nlohmann::json cv_json(const cp::RunResult& o) {
   return j;
 }
 
+/// The flow solver's split (vpm/times.hpp): {part: {"s": wall seconds, "calls": n}}.
+nlohmann::json vpm_times_json(const vpm::VpmTimes& t) {
+  nlohmann::json j = nlohmann::json::object();
+  t.for_each([&](const char* name, const vpm::VpmTimes::Part& p) {
+    j[name] = {{"s", p.s}, {"calls", p.calls}};
+  });
+  return j;
+}
+
+/// Wall times of a run (s): the coupling stages, the flow solver's parts, the diagnostics and
+/// output around the steps; and the process's peak resident memory so far (getrusage
+/// ru_maxrss: for the first run of the process, that run's peak).
 nlohmann::json times_json(const cp::RunResult& o) {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double peak_rss = 1024.0 * double(ru.ru_maxrss);  // ru_maxrss is in KiB on Linux
   const cp::StageTimes& t = o.times;
   const double tot = t.total();
   const double per =
@@ -149,7 +165,13 @@ nlohmann::json times_json(const cp::RunResult& o) {
             {"circulation_forces", t.circulation},
             {"feather_forces_torques_power", t.feathers},
             {"multibody_step", t.multibody_step},
-            {"vpm_step", t.vpm_step}}}};
+            {"vpm_step", t.vpm_step}}},
+          {"vpm_s", vpm_times_json(t.vpm)},
+          {"frozen_wake_s", o.frozen_wake_s},
+          {"output_s", o.output_s},
+          {"control_volume_s", o.has_cv ? o.cv.seconds : 0.0},
+          {"peak_rss_MiB", peak_rss / (1024.0 * 1024.0)},
+          {"peak_rss_per_grid_node_B", peak_rss / double(std::max<std::size_t>(1, o.grid_nodes))}};
 }
 
 template <typename... A>

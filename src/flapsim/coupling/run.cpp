@@ -181,7 +181,10 @@ RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progre
       res.status_detail = r.status_detail;
       break;
     }
+    auto t_io = std::chrono::steady_clock::now();
     if (frozen) frozen->add_snapshot(bird.flow().time(), bird.flow().vorticity());
+    res.frozen_wake_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_io).count();
     if (cv) {
       cv->after_step(bird, r.t);
       cv->flush(true, csv);
@@ -203,6 +206,7 @@ RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progre
       res.last.FX.push_back(r.force_line.x());
       res.last.FZ.push_back(r.force_line.z());
     }
+    t_io = std::chrono::steady_clock::now();
     if (pts_csv && last) write_line_points(bird, tT, *pts_csv);
     std::vector<double> row = timeseries_row(r, tT, bird.flow().diagnostics().lcfl);
     if (cv)
@@ -221,6 +225,7 @@ RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progre
     }
     if (full && last && (i - (nsteps - spp)) % snap_every == 0)
       snaps.push_back(wing_snapshot(bird, tT));
+    res.output_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_io).count();
     progress.update(i + 1, r.t + o.dt);
     res.steps = i + 1;
   }

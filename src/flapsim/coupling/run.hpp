@@ -121,6 +121,10 @@ struct RunResult {
   bool has_cv = false;
   ControlVolumeSummary cv;
   StageTimes times;
+  /// Wall time (s) of what the run does besides the steps: the frozen-wake slabs, and the
+  /// per-step output (CSV rows, VTK poly data and images, line points, wing snapshots). The
+  /// control volume's is cv.seconds.
+  double frozen_wake_s = 0, output_s = 0;
   double wall_s = 0;
 };
 

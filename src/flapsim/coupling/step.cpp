@@ -111,6 +111,7 @@ const StepReport& CoupledBird::step() {
   lap(t0, times_.multibody_step);
   advance_flow();
   lap(t0, times_.vpm_step);
+  times_.vpm = flow_->times();
   ++n_;
   return r_;
 }

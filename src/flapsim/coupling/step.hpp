@@ -52,6 +52,7 @@
 #include "flapsim/multibody/integrator.hpp"
 #include "flapsim/polar/polar.hpp"
 #include "flapsim/vpm/options.hpp"
+#include "flapsim/vpm/times.hpp"
 
 namespace flapsim::vpm {
 class VpmSolver;
@@ -89,10 +90,12 @@ struct CouplingOptions {
 /// Wall time of each stage, s (accumulated over all steps): gait_multibody = stages 1-2,
 /// geometry = 3 (the wing contours), lines = 4 (extraction with its retries, twist, finite
 /// differences), flow_sample = 5, circulation = 6, feathers = 7 (force transfer, body drag,
-/// torques and power), multibody_step = 8, vpm_step = 9.
+/// torques and power), multibody_step = 8, vpm_step = 9. vpm: the flow solver's own split of
+/// stages 5 and 9 (VpmSolver::times() at the end of the last step).
 struct StageTimes {
   double gait_multibody = 0, geometry = 0, lines = 0, flow_sample = 0, circulation = 0,
          feathers = 0, multibody_step = 0, vpm_step = 0;
+  vpm::VpmTimes vpm;
   double total() const {
     return gait_multibody + geometry + lines + flow_sample + circulation + feathers +
            multibody_step + vpm_step;

@@ -82,13 +82,18 @@ void VpmSolver::Impl::check_inside(const Vec3& x, const char* what) const {
 
 void VpmSolver::Impl::ensure_wake() {
   if (wake_valid) return;
-  interp.p2m(p, omega_w);
+  {
+    ScopedTime st_(times.p2m);
+    interp.p2m(p, omega_w);
+  }
+  ScopedTime st_(times.wake_solve);
   poisson.velocity(omega_w, u_w);
   wake_valid = true;
 }
 
 void VpmSolver::Impl::ensure_bound() {
   if (!has_bound || bound_valid) return;
+  ScopedTime st_(times.bound_solve);
   if (u_b.c[0].size() != opt.grid.size()) u_b = make_vector_field(opt.grid);
   poisson.velocity(omega_b, u_b);
   bound_valid = true;
@@ -101,6 +106,7 @@ void VpmSolver::Impl::invalidate() {
 
 void VpmSolver::Impl::fill_diagnostics(Diagnostics& d) {
   ensure_wake();
+  ScopedTime st_(times.diagnostics);
   field_diagnostics(opt.grid, st, omega_w, u_w, fully_unbounded, d);
   d.step = nstep;
   d.t = t;
@@ -132,6 +138,7 @@ const Grid& VpmSolver::grid() const { return impl_->opt.grid; }
 double VpmSolver::time() const { return impl_->t; }
 long VpmSolver::step_count() const { return impl_->nstep; }
 long VpmSolver::cfl_violations() const { return impl_->cfl_violations; }
+const VpmTimes& VpmSolver::times() const { return impl_->times; }
 const Particles& VpmSolver::particles() const { return impl_->p; }
 
 void VpmSolver::set_particles(const Particles& p) {

@@ -44,6 +44,7 @@
 #include "flapsim/vpm/options.hpp"
 #include "flapsim/vpm/particles.hpp"
 #include "flapsim/vpm/poisson.hpp"
+#include "flapsim/vpm/times.hpp"
 
 namespace flapsim::vpm {
 
@@ -93,6 +94,8 @@ class VpmSolver {
   double time() const;
   long step_count() const;
   long cfl_violations() const;
+  /// Wall time of the solver's parts since construction.
+  const VpmTimes& times() const;
   const Particles& particles() const;
   /// Replaces the particles (e.g. restoring a saved state); the caches are invalidated.
   void set_particles(const Particles& p);

@@ -13,7 +13,9 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "flapsim/core/types.hpp"
@@ -27,6 +29,23 @@
 #include "flapsim/vpm/stencil.hpp"
 
 namespace flapsim::vpm {
+
+/// Adds the wall time of its scope to a VpmTimes part and counts one call.
+class ScopedTime {
+ public:
+  explicit ScopedTime(VpmTimes::Part& part) : part_(part), t0_(Clock::now()) {}
+  ~ScopedTime() {
+    part_.s += std::chrono::duration<double>(Clock::now() - t0_).count();
+    ++part_.calls;
+  }
+  ScopedTime(const ScopedTime&) = delete;
+  ScopedTime& operator=(const ScopedTime&) = delete;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  VpmTimes::Part& part_;
+  Clock::time_point t0_;
+};
 
 struct VpmSolver::Impl {
   VpmOptions opt;
@@ -46,6 +65,8 @@ struct VpmSolver::Impl {
   bool on_nodes = false;
   std::vector<std::size_t> node_of;
   std::vector<double> scratch;
+  Particles source_scratch;  // deposit: point sources as particles
+  std::vector<std::pair<std::size_t, double>> source_nodes;  // deposit: one Gaussian's nodes
   std::vector<char> keep;  // post_advection: particle still inside the grid
   std::vector<double> f6;  // stage velocity (no u_inf) and rhs interleaved per node (6 values)
   ScalarField div_scratch, phi_scratch;
@@ -53,6 +74,7 @@ struct VpmSolver::Impl {
   long nstep = 0;
   long cfl_violations = 0;
   Diagnostics diag;
+  VpmTimes times;
   Vec3 tot_dropped = Vec3::Zero(), tot_outflow = Vec3::Zero(), tot_lost = Vec3::Zero();
 
   explicit Impl(const VpmOptions& o);  // throws InputError on bad options

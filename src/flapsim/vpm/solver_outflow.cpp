@@ -16,6 +16,7 @@ void VpmSolver::Impl::post_advection(double dt, Diagnostics& d) {
   const std::size_t np = p.size();
   const Grid& g = opt.grid;
   if (opt.outflow.enabled && opt.outflow.rate > 0) {
+    ScopedTime st_(times.outflow);
     const double x_end = g.origin[0] + opt.outflow.length;
     Vec3 removed = Vec3::Zero();
     for (std::size_t q = 0; q < np; ++q) {
@@ -34,6 +35,7 @@ void VpmSolver::Impl::post_advection(double dt, Diagnostics& d) {
   }
   // Periodic wrap; deletion of particles whose support leaves an unbounded edge. A parallel
   // pass wraps and flags; the (serial, order-keeping) compaction runs only if some left.
+  ScopedTime st_(times.edges);
   const long long n = static_cast<long long>(np);
   keep.resize(np);
   bool finite = true;
@@ -83,6 +85,7 @@ void VpmSolver::Impl::post_advection(double dt, Diagnostics& d) {
 // velocity with the free stream; grad f = df/dx e_x), and, without a remesh this step, as
 // particles at the nodes. It counts (negatively) in the outflow-removed vorticity.
 void VpmSolver::Impl::outflow_closure(double dt, bool remeshing, Diagnostics& d) {
+  ScopedTime st_(times.outflow);
   const Grid& g = opt.grid;
   const double L = opt.outflow.length, x_end = g.origin[0] + L;
   const double dv = g.h * g.h * g.h;

@@ -95,6 +95,7 @@ void VpmSolver::Impl::reproject(VectorField& w) {
 
 void VpmSolver::reproject_now() {
   Impl& m = *impl_;
+  ScopedTime st_(m.times.reproject);
   m.interp.p2m(m.p, m.omega_w);
   m.reproject(m.omega_w);
   Vec3 dropped = Vec3::Zero();

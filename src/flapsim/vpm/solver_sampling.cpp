@@ -15,6 +15,7 @@ void VpmSolver::sample_velocity(const std::vector<Vec3>& x_D, std::vector<Vec3>&
   m.ensure_wake();
   const bool with_bound = include == Include::All && m.has_bound;
   if (with_bound) m.ensure_bound();
+  ScopedTime st_(m.times.sampling);
   const std::size_t n = x_D.size();
   std::array<std::vector<double>, 3> xs;
   for (int a = 0; a < 3; ++a) {
@@ -42,6 +43,7 @@ void VpmSolver::sample_velocity_gradient(const std::vector<Vec3>& x_D, std::vect
   m.ensure_wake();
   const bool with_bound = include == Include::All && m.has_bound;
   if (with_bound) m.ensure_bound();
+  ScopedTime st_(m.times.sampling);
   const Grid& g = m.opt.grid;
   const int ms = kernel_support(m.opt.kernel);
   grad_D.assign(x_D.size(), Mat3::Zero());

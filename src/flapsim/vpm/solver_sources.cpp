@@ -17,8 +17,8 @@ void VpmSolver::Impl::deposit(const std::vector<Vec3>& x, const std::vector<Vec3
   const Grid& g = opt.grid;
   for (const Vec3& xi : x) check_inside(xi, "vorticity source");
   if (eps == 0.0) {
-    Particles q;
-    q.reserve(x.size());
+    Particles& q = source_scratch;
+    q.clear();
     for (std::size_t i = 0; i < x.size(); ++i)
       q.push({x[i][0], x[i][1], x[i][2]}, {alpha[i][0], alpha[i][1], alpha[i][2]}, g.h * g.h * g.h);
     interp.p2m(q, acc, true);
@@ -26,7 +26,7 @@ void VpmSolver::Impl::deposit(const std::vector<Vec3>& x, const std::vector<Vec3
   }
   const double inv_h3 = 1.0 / (g.h * g.h * g.h);
   const double rc = 3.0 * eps;
-  std::vector<std::pair<std::size_t, double>> nodes;
+  std::vector<std::pair<std::size_t, double>>& nodes = source_nodes;
   for (std::size_t q = 0; q < x.size(); ++q) {
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
@@ -62,6 +62,7 @@ void VpmSolver::Impl::deposit(const std::vector<Vec3>& x, const std::vector<Vec3
 void VpmSolver::add_particles(const std::vector<Vec3>& x_D, const std::vector<Vec3>& alpha,
                               double smoothing) {
   Impl& m = *impl_;
+  ScopedTime st_(m.times.sources);
   FLAPSIM_CHECK(x_D.size() == alpha.size(), "add_particles: one strength per point");
   const Grid& g = m.opt.grid;
   m.on_nodes = false;
@@ -93,6 +94,7 @@ void VpmSolver::add_vorticity_field(const VectorField& omega) {
   for (int c = 0; c < 3; ++c)
     FLAPSIM_CHECK(omega.c[c].size() == g.size(), "add_vorticity_field: field size != grid size");
   // Add to the current nodal vorticity so that existing particles are merged (a remesh).
+  ScopedTime st_(m.times.sources);
   m.interp.p2m(m.p, m.omega_w);
   for (int c = 0; c < 3; ++c)
     for (std::size_t i = 0; i < g.size(); ++i) m.omega_w.c[c][i] += omega.c[c][i];
@@ -106,7 +108,8 @@ void VpmSolver::add_vorticity_field(const VectorField& omega) {
 void VpmSolver::set_bound_vorticity(const std::vector<Vec3>& x_D, const std::vector<Vec3>& alpha,
                                     double smoothing) {
   Impl& m = *impl_;
-  m.omega_b = make_vector_field(m.opt.grid);
+  ScopedTime st_(m.times.sources);
+  for (auto& c : m.omega_b.c) c.assign(m.opt.grid.size(), 0.0);  // (keeps its storage)
   m.deposit(x_D, alpha, smoothing, m.omega_b);
   m.has_bound = true;
   m.bound_valid = false;

@@ -23,6 +23,7 @@ constexpr double kB[3] = {1.0 / 3.0, 15.0 / 16.0, 8.0 / 15.0};
 
 const Diagnostics& VpmSolver::Impl::step(double dt) {
   FLAPSIM_CHECK(dt > 0 && std::isfinite(dt), "time step must be positive");
+  ScopedTime st_step(times.step);
   const long this_step = nstep + 1;
   const std::size_t np = p.size();
   for (int c = 0; c < 3; ++c) {  // (the first stage overwrites qx, qa: A_1 = 0)
@@ -43,8 +44,12 @@ const Diagnostics& VpmSolver::Impl::step(double dt) {
       os << "dt*max|grad u| = " << dt * g << " exceeds the blow-up limit " << opt.lcfl_blowup;
       throw RunError(this_step, "Lagrangian CFL", os.str());
     }
-    m2p_stage();
+    {
+      ScopedTime st_(times.m2p);
+      m2p_stage();
+    }
     on_nodes = false;  // the update below moves the particles
+    ScopedTime st_(times.rk_update);
     const double A = kA[s], B = kB[s];
     const long long n = static_cast<long long>(np);
     const bool first = s == 0;  // A = 0: q = dt f (the same values as 0 q + dt f with q = 0)
@@ -82,18 +87,31 @@ const Diagnostics& VpmSolver::Impl::step(double dt) {
       opt.regularisation == Regularisation::Filter && nstep % opt.filter_interval == 0;
   const bool do_reproj = opt.reproject && nstep % opt.reproject_interval == 0;
   const bool do_remesh = nstep % opt.remesh_interval == 0 || do_filter || do_reproj;
-  interp.p2m(p, omega_w);
+  {
+    ScopedTime st_(times.p2m);
+    interp.p2m(p, omega_w);
+  }
   if (opt.outflow.enabled && opt.outflow.rate > 0) outflow_closure(dt, do_remesh, d);
   if (do_remesh) {
-    if (do_filter && opt.filter_sigma > 0) st.filter4(omega_w, opt.filter_sigma, scratch);
-    if (do_reproj) reproject(omega_w);
+    if (do_filter && opt.filter_sigma > 0) {
+      ScopedTime st_(times.filter);
+      st.filter4(omega_w, opt.filter_sigma, scratch);
+    }
+    if (do_reproj) {
+      ScopedTime st_(times.reproject);
+      reproject(omega_w);
+    }
+    ScopedTime st_(times.remesh);
     particles_from_grid(omega_w, opt.drop_threshold, d.dropped_vorticity, d.dropped_abs);
     tot_dropped += d.dropped_vorticity;
   }
   d.remeshed = do_remesh;
   d.filtered = do_filter;
   d.reprojected = do_reproj;
-  poisson.velocity(omega_w, u_w);
+  {
+    ScopedTime st_(times.wake_solve);
+    poisson.velocity(omega_w, u_w);
+  }
   wake_valid = true;
   has_bound = false;
   bound_valid = false;
@@ -109,6 +127,7 @@ double VpmSolver::Impl::stage_fields(int s) {
   if (s == 0 && wake_valid) {
     if (has_bound) {
       ensure_bound();
+      ScopedTime st_(times.stage_solve);  // (the stage's solve is the sum u_w + u_b)
       for (int c = 0; c < 3; ++c) {
         auto& u = u_w.c[c];
         const auto& b = u_b.c[c];
@@ -118,7 +137,11 @@ double VpmSolver::Impl::stage_fields(int s) {
       }
     }
   } else {
-    interp.p2m(p, omega_w);
+    {
+      ScopedTime st_(times.p2m);
+      interp.p2m(p, omega_w);
+    }
+    ScopedTime st_(times.stage_solve);
     if (has_bound) {
       if (omega_sum.c[0].size() != opt.grid.size()) omega_sum = make_vector_field(opt.grid);
       for (int c = 0; c < 3; ++c) {
@@ -132,6 +155,7 @@ double VpmSolver::Impl::stage_fields(int s) {
     }
   }
   wake_valid = false;  // u_w now holds the stage velocity
+  ScopedTime st_(times.stretching);
   return st.stretching_diffusion_interleaved(u_w, omega_w, opt.nu, f6);
 }
 
