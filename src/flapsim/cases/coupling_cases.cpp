@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <sys/resource.h>
+#include <nlohmann/json.hpp>
 
 #include "flapsim/cases/params.hpp"
 #include "flapsim/coupling/run.hpp"

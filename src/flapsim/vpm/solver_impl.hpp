@@ -65,7 +65,7 @@ struct VpmSolver::Impl {
   bool on_nodes = false;
   std::vector<std::size_t> node_of;
   std::vector<double> scratch;
-  Particles source_scratch;  // deposit: point sources as particles
+  Particles source_scratch;                                  // deposit: point sources as particles
   std::vector<std::pair<std::size_t, double>> source_nodes;  // deposit: one Gaussian's nodes
   std::vector<char> keep;  // post_advection: particle still inside the grid
   std::vector<double> f6;  // stage velocity (no u_inf) and rhs interleaved per node (6 values)
