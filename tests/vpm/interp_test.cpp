@@ -162,3 +162,70 @@ TEST(Interpolator, P2mIsBitIdenticalAcrossThreadCounts) {
   omp_set_num_threads(saved);
   for (int c = 0; c < 3; ++c) EXPECT_EQ(w1.c[c], w2.c[c]);
 }
+
+TEST(Interpolator, P2mOfAFewParticlesTouchesOnlyTheirStencils) {
+  // Two particles: the clearing and unpacking cover only the rows their stencils touch, so a
+  // field holding other values must come back as exactly the tensor-product sum (accumulate
+  // = false: zero elsewhere) or the old values plus it (accumulate = true). Tolerance: sums
+  // of two terms of order 1/h^3, 1e-14 relative.
+  const Grid g = make_grid(20, 0.05);
+  Particles p;
+  p.push({g.origin[0] + 5.3 * g.h, g.origin[1] + 7.6 * g.h, g.origin[2] + 4.2 * g.h}, {1, -2, 3},
+         1e-4);
+  p.push({g.origin[0] + 12.1 * g.h, g.origin[1] + 9.9 * g.h, g.origin[2] + 15.5 * g.h},
+         {0.5, 0.25, -1}, 1e-4);
+  Interpolator ip(g, {false, false, false}, Kernel::M4p);
+  VectorField ref = make_vector_field(g);
+  const double inv_h3 = 1.0 / std::pow(g.h, 3);
+  for (std::size_t q = 0; q < p.size(); ++q) {
+    Stencil1 s[3];
+    for (int a = 0; a < 3; ++a) s[a] = stencil1(Kernel::M4p, (p.x[a][q] - g.origin[a]) / g.h);
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+          const std::size_t id = g.index(s[0].i0 + i, s[1].i0 + j, s[2].i0 + k);
+          const double w = s[0].w[i] * s[1].w[j] * s[2].w[k] * inv_h3;
+          for (int c = 0; c < 3; ++c) ref.c[c][id] += w * p.alpha[c][q];
+        }
+  }
+  VectorField w = make_vector_field(g), acc = make_vector_field(g);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t id = 0; id < g.size(); ++id) w.c[c][id] = acc.c[c][id] = 7.0 + c;
+  ip.p2m(p, w);
+  ip.p2m(p, acc, true);
+  const double scale = 3.0 * inv_h3;
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t id = 0; id < g.size(); ++id) {
+      ASSERT_NEAR(w.c[c][id], ref.c[c][id], 1e-14 * scale) << "node " << id;
+      ASSERT_NEAR(acc.c[c][id], 7.0 + c + ref.c[c][id], 1e-14 * scale) << "node " << id;
+    }
+}
+
+TEST(Interpolator, P2mDoesNotDependOnTheParticleOrderBeyondRoundOff) {
+  // Particles in node order (as after remeshing: no permutation) and the same particles in
+  // reverse order (sorted by z block first) give the same field up to the order of the sums:
+  // 1e-13 of the largest value (a few hundred terms of mixed sign per node).
+  const Grid g = make_grid(16, 0.05);
+  Particles fwd, rev;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  for (int k = 2; k < g.n[2] - 3; ++k)
+    for (int j = 2; j < g.n[1] - 3; ++j)
+      for (int i = 2; i < g.n[0] - 3; ++i) {
+        const Vec3 x = g.node(i, j, k);
+        fwd.push({x[0] + u(rng) * g.h, x[1] + u(rng) * g.h, x[2] + u(rng) * g.h},
+                 {u(rng), u(rng), u(rng)}, 1e-4);
+      }
+  for (std::size_t q = fwd.size(); q-- > 0;)
+    rev.push({fwd.x[0][q], fwd.x[1][q], fwd.x[2][q]},
+             {fwd.alpha[0][q], fwd.alpha[1][q], fwd.alpha[2][q]}, 1e-4);
+  Interpolator ip(g, {false, false, false}, Kernel::M4p);
+  VectorField a, b;
+  ip.p2m(fwd, a);
+  ip.p2m(rev, b);
+  double mx = 0;
+  for (int c = 0; c < 3; ++c)
+    for (double v : a.c[c]) mx = std::max(mx, std::abs(v));
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t id = 0; id < g.size(); ++id) ASSERT_NEAR(a.c[c][id], b.c[c][id], 1e-13 * mx);
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "flapsim/core/error.hpp"
 
@@ -164,6 +165,14 @@ inline void gather_interleaved(const PointStencil<M>& ps, const RowOffsets<M>& r
   for (int c = 0; c < nfr; ++c) acc[c] = a[c];
 }
 
+// Four doubles as one vector value (GCC/Clang vector extension): element-wise IEEE operations
+// that each clone compiles to its widest registers (one AVX2 ymm, or two SSE2 xmm), so the
+// results do not depend on the clone. Loads and stores are unaligned.
+using V4 = double __attribute__((vector_size(32)));
+// (by reference: a vector argument or return value would depend on the clone's ABI)
+inline void load4(V4& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+inline void store4(double* p, const V4& v) { std::memcpy(p, &v, sizeof v); }
+
 // M4' and six interleaved fields (the stage M2P), written out so that the compiler packs the
 // six components of a node into vector registers (the generic loop vectorised across nodes
 // with shuffles): the same operations in the same order as the generic version.
@@ -230,8 +239,29 @@ inline void scatter_interior(const PointStencil<M>& ps, const Scatter3& t, const
     }
 }
 
+// M4': the stencil's x-run of 4 nodes x 3 components is 12 contiguous values (three
+// vectors), updated as run[e] += W[e] (A[e] wyz) with W = (wx0, wx0, wx0, wx1, ...) and
+// A = (a0, a1, a2, a0, ...): the same products as the generic loop, wx (a wyz).
+template <>
+inline void scatter_interior<4>(const PointStencil<4>& ps, const Scatter3& t, const double* a) {
+  const double* x = ps.wx;
+  const V4 A0{a[0], a[1], a[2], a[0]}, A1{a[1], a[2], a[0], a[1]}, A2{a[2], a[0], a[1], a[2]};
+  const V4 W0{x[0], x[0], x[0], x[1]}, W1{x[1], x[1], x[2], x[2]}, W2{x[2], x[3], x[3], x[3]};
+  double* const base = t.s3 + 3 * t.node(ps.i0, ps.j0, ps.k0);
+  for (int kk = 0; kk < 4; ++kk)
+    for (int jj = 0; jj < 4; ++jj) {
+      const double w = ps.wyz[jj + 4 * kk];
+      double* run = base + 3 * (t.plane * kk + t.n0 * jj);
+      V4 r0, r1, r2;
+      load4(r0, run), load4(r1, run + 4), load4(r2, run + 8);
+      r0 += W0 * (A0 * w), r1 += W1 * (A1 * w), r2 += W2 * (A2 * w);
+      store4(run, r0), store4(run + 4, r1), store4(run + 8, r2);
+    }
+}
+
 // P2M scatter of the particles, block by block in the z-block order `order` (block_start:
-// CSR offsets of the nblocks blocks); phased: even blocks then odd blocks in parallel.
+// CSR offsets of the nblocks blocks; order = nullptr: the particles are in block order already);
+// phased: even blocks then odd blocks in parallel.
 FLAPSIM_VPM_SIMD_CLONES
 void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kernel,
                  const Particles& p, const std::size_t* order, const std::size_t* block_start,
@@ -245,7 +275,7 @@ void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kern
     PointStencil<4> ps4;
     PointStencil<6> ps6;
     for (std::size_t r = block_start[b]; r < block_start[b + 1]; ++r) {
-      const std::size_t q = order[r];
+      const std::size_t q = order ? order[r] : r;
       const double a0 = p.alpha[0][q] * inv_h3, a1 = p.alpha[1][q] * inv_h3,
                    a2 = p.alpha[2][q] * inv_h3;
       const double sg[3] = {(p.x[0][q] - g.origin[0]) / g.h, (p.x[1][q] - g.origin[1]) / g.h,
@@ -421,10 +451,21 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
   block_of_.resize(np);
   block_start_.assign(static_cast<std::size_t>(nblocks) + 1, 0);
   const long long npl = static_cast<long long>(np);
-#pragma omp parallel for schedule(static)
+  // The slab of nodes the particles touch: y rows [jlo, jhi] of z planes [klo, khi] (whole
+  // axes when periodic); only it is cleared and unpacked (a few bound-vorticity particles cost
+  // a few rows, not the grid).
+  const int n1 = grid_.n[1];
+  int jlo = n1, jhi = -1, klo = nz, khi = -1;
+#pragma omp parallel for schedule(static) reduction(min : jlo, klo) reduction(max : jhi, khi)
   for (long long q = 0; q < npl; ++q) {
     const double s = (p.x[2][q] - grid_.origin[2]) / grid_.h;
     int i0 = static_cast<int>(std::floor(s)) - (m / 2 - 1);
+    const double sy = (p.x[1][q] - grid_.origin[1]) / grid_.h;
+    const int j0 = static_cast<int>(std::floor(sy)) - (m / 2 - 1);
+    jlo = std::min(jlo, j0);
+    jhi = std::max(jhi, j0 + m - 1);
+    klo = std::min(klo, i0);
+    khi = std::max(khi, i0 + m - 1);
     if (periodic_[2]) {
       i0 %= nz;
       if (i0 < 0) i0 += nz;
@@ -433,12 +474,27 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
     }
     block_of_[q] = i0 / m;
   }
-  for (std::size_t q = 0; q < np; ++q) ++block_start_[static_cast<std::size_t>(block_of_[q]) + 1];
-  for (int b = 0; b < nblocks; ++b) block_start_[b + 1] += block_start_[b];
-  order_.resize(np);
-  {
-    std::vector<std::size_t> fill(block_start_.begin(), block_start_.end() - 1);
-    for (std::size_t q = 0; q < np; ++q) order_[fill[block_of_[q]]++] = q;
+  if (periodic_[1] || np == 0) jlo = 0, jhi = n1 - 1;
+  if (periodic_[2] || np == 0) klo = 0, khi = nz - 1;
+  jlo = std::clamp(jlo, 0, n1 - 1), jhi = std::clamp(jhi, jlo, n1 - 1);
+  klo = std::clamp(klo, 0, nz - 1), khi = std::clamp(khi, klo, nz - 1);
+  const bool whole = jlo == 0 && jhi == n1 - 1 && klo == 0 && khi == nz - 1;
+  // After remeshing the particles come in node order (z slowest), so usually they are sorted
+  // already: then the blocks are ranges of the particle list and no permutation is needed.
+  long long unsorted = 0;
+#pragma omp parallel for schedule(static) reduction(+ : unsorted)
+  for (long long q = 1; q < npl; ++q) unsorted += block_of_[q] < block_of_[q - 1] ? 1 : 0;
+  const bool sorted = unsorted == 0;
+  if (sorted) {
+    for (int b = 0; b <= nblocks; ++b)
+      block_start_[b] =
+          std::size_t(std::lower_bound(block_of_.begin(), block_of_.end(), b) - block_of_.begin());
+  } else {
+    for (std::size_t q = 0; q < np; ++q) ++block_start_[static_cast<std::size_t>(block_of_[q]) + 1];
+    for (int b = 0; b < nblocks; ++b) block_start_[b + 1] += block_start_[b];
+    order_.resize(np);
+    fill_.assign(block_start_.begin(), block_start_.end() - 1);
+    for (std::size_t q = 0; q < np; ++q) order_[fill_[block_of_[q]]++] = q;
   }
 
   // Blocks of the same parity write disjoint z slabs (a block's particles write into it and the
@@ -450,26 +506,30 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
   if ((plane * sizeof(double)) % 4096 < 512) plane += 8;  // off multiples of 4 KiB
   scatter3_.resize(3 * plane * std::size_t(nz));
   double* s3 = scatter3_.data();
+  const std::size_t row0 = n0 * std::size_t(jlo), rows = n0 * std::size_t(jhi - jlo + 1);
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < nz; ++k) std::fill_n(s3 + 3 * plane * std::size_t(k), 3 * n01, 0.0);
-  p2m_scatter(grid_, periodic_, kernel_, p, order_.data(), block_start_.data(), nblocks, phased,
-              inv_h3, Scatter3{s3, n0, plane});
+  for (int k = klo; k <= khi; ++k)
+    std::fill_n(s3 + 3 * (plane * std::size_t(k) + row0), 3 * rows, 0.0);
+  p2m_scatter(grid_, periodic_, kernel_, p, sorted ? nullptr : order_.data(), block_start_.data(),
+              nblocks, phased, inv_h3, Scatter3{s3, n0, plane});
   // Unpack (omega = or += the scattered sums, node by node: the same sums in the same order).
+  if (!accumulate && !whole)
+    for (int c = 0; c < 3; ++c) std::fill(omega.c[c].begin(), omega.c[c].end(), 0.0);
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < nz; ++k) {
-    const double* src = s3 + 3 * plane * std::size_t(k);
-    const std::size_t off = n01 * std::size_t(k);
+  for (int k = klo; k <= khi; ++k) {
+    const double* src = s3 + 3 * (plane * std::size_t(k) + row0);
+    const std::size_t off = n01 * std::size_t(k) + row0;
     double* w0 = omega.c[0].data() + off;
     double* w1 = omega.c[1].data() + off;
     double* w2 = omega.c[2].data() + off;
     if (accumulate) {
-      for (std::size_t i = 0; i < n01; ++i) {
+      for (std::size_t i = 0; i < rows; ++i) {
         w0[i] += src[3 * i];
         w1[i] += src[3 * i + 1];
         w2[i] += src[3 * i + 2];
       }
     } else {
-      for (std::size_t i = 0; i < n01; ++i) {
+      for (std::size_t i = 0; i < rows; ++i) {
         w0[i] = src[3 * i];
         w1[i] = src[3 * i + 1];
         w2[i] = src[3 * i + 2];

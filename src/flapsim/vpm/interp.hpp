@@ -58,7 +58,7 @@ class Interpolator {
   Kernel kernel_;
   // Scratch for the P2M ordering (particle indices sorted by z block).
   std::vector<std::size_t> order_;
-  std::vector<std::size_t> block_start_;
+  std::vector<std::size_t> block_start_, fill_;
   std::vector<int> block_of_;
   std::vector<double> scatter3_;  // P2M target: interleaved components, padded z-planes
 };
