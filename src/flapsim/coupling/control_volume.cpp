@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 #include "flapsim/core/error.hpp"
 #include "flapsim/liftingline/solve.hpp"
@@ -32,16 +34,33 @@ double ddx(const vpm::Grid& g, const std::vector<double>& f, int a, int i, int j
   return 0.0;
 }
 
-// omega = curl u (1/s) on the nodes one inside the edge of g; zero on the edge.
+// omega = curl u (1/s) on the nodes one inside the edge of g; zero on the edge. Where every
+// stencil fits (two nodes from the edge) the fourth-order differences are written out: the same
+// expression as ddx, node by node (z slabs in parallel: no sums across nodes).
 void curl(const vpm::Grid& g, const vpm::VectorField& u, vpm::VectorField& w) {
+  const std::size_t sx = 1, sy = std::size_t(g.n[0]), sz = sy * std::size_t(g.n[1]);
+  const double d = 12 * g.h;
+  auto d4 = [d](const double* f, std::size_t s) {
+    return (f[-2 * std::ptrdiff_t(s)] - 8 * f[-std::ptrdiff_t(s)] + 8 * f[s] - f[2 * s]) / d;
+  };
+#pragma omp parallel for schedule(static)
   for (int k = 1; k < g.n[2] - 1; ++k)
-    for (int j = 1; j < g.n[1] - 1; ++j)
+    for (int j = 1; j < g.n[1] - 1; ++j) {
+      const bool inner = k >= 2 && k <= g.n[2] - 3 && j >= 2 && j <= g.n[1] - 3;
       for (int i = 1; i < g.n[0] - 1; ++i) {
         const std::size_t q = g.index(i, j, k);
+        if (inner && i >= 2 && i <= g.n[0] - 3) {
+          const double *u0 = u.c[0].data() + q, *u1 = u.c[1].data() + q, *u2 = u.c[2].data() + q;
+          w.c[0][q] = d4(u2, sy) - d4(u1, sz);
+          w.c[1][q] = d4(u0, sz) - d4(u2, sx);
+          w.c[2][q] = d4(u1, sx) - d4(u0, sy);
+          continue;
+        }
         w.c[0][q] = ddx(g, u.c[2], 1, i, j, k) - ddx(g, u.c[1], 2, i, j, k);
         w.c[1][q] = ddx(g, u.c[0], 2, i, j, k) - ddx(g, u.c[2], 0, i, j, k);
         w.c[2][q] = ddx(g, u.c[1], 0, i, j, k) - ddx(g, u.c[0], 1, i, j, k);
       }
+    }
 }
 }  // namespace
 
@@ -54,6 +73,7 @@ struct BirdControlVolume::Impl {
   vpm::VectorField omega_curl;        // curl u (the curl_of_u option)
   Vec3 u_inf = Vec3::Zero();
   vpm::Particles parts;
+  std::vector<liftingline::VortexParticle> line_particles;  // the step's sheet and bound lines
 };
 
 BirdControlVolume::BirdControlVolume(CoupledBird& bird, const std::vector<wake::Box>& boxes,
@@ -107,16 +127,21 @@ void BirdControlVolume::before_step(CoupledBird& bird) {
   const vpm::VectorField& w = f.vorticity();
   const vpm::VectorField& u = f.wake_velocity();
   Impl& m = *impl_;
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < sub_.n[2]; ++k)
-    for (int j = 0; j < sub_.n[1]; ++j)
-      for (int i = 0; i < sub_.n[0]; ++i) {
-        const std::size_t q = sub_.index(i, j, k);
-        const std::size_t Q = g.index(i + m.off[0], j + m.off[1], k + m.off[2]);
-        for (int c = 0; c < 3; ++c) {
-          m.omega.c[c][q] = w.c[c][Q];
-          m.u.c[c][q] = u.c[c][Q] + m.u_inf[c];
+    for (int j = 0; j < sub_.n[1]; ++j) {
+      const std::size_t q = sub_.index(0, j, k);
+      const std::size_t Q = g.index(m.off[0], j + m.off[1], k + m.off[2]);
+      for (int c = 0; c < 3; ++c) {
+        const double ui = m.u_inf[c];
+        const double *ws = w.c[c].data() + Q, *us = u.c[c].data() + Q;
+        double *wd = m.omega.c[c].data() + q, *ud = m.u.c[c].data() + q;
+        for (int i = 0; i < sub_.n[0]; ++i) {
+          wd[i] = ws[i];
+          ud[i] = us[i] + ui;
         }
       }
+    }
   seconds_ += since(t0);
 }
 
@@ -125,7 +150,8 @@ void BirdControlVolume::after_step(CoupledBird& bird, double t_n) {
   Impl& m = *impl_;
   // The particles the step handed the flow (liftingline keeps this step's sheet and circulation
   // after end_step): the sheet shed over [t_{n-1}, t_n] and the bound lines at t_n.
-  std::vector<liftingline::VortexParticle> p;
+  std::vector<liftingline::VortexParticle>& p = m.line_particles;
+  p.clear();
   const liftingline::LineParams& lp = bird.options().line;
   liftingline::shed_particles(bird.lines(), lp, p);
   liftingline::bound_particles(bird.lines(), lp, p);
@@ -141,11 +167,16 @@ void BirdControlVolume::after_step(CoupledBird& bird, double t_n) {
   }
   m.interp->p2m(m.parts, m.omega_new);  // the flow's P2M (VpmSolver deposits with smoothing 0)
   m.poisson->velocity(m.omega_new, m.u_new);
-  for (int c = 0; c < 3; ++c)
-    for (std::size_t q = 0; q < sub_.size(); ++q) {
-      m.omega.c[c][q] += m.omega_new.c[c][q];
-      m.u.c[c][q] += m.u_new.c[c][q];
+  const long long nsub = static_cast<long long>(sub_.size());
+  for (int c = 0; c < 3; ++c) {
+    double *w = m.omega.c[c].data(), *u = m.u.c[c].data();
+    const double *wn = m.omega_new.c[c].data(), *un = m.u_new.c[c].data();
+#pragma omp parallel for schedule(static)
+    for (long long q = 0; q < nsub; ++q) {
+      w[q] += wn[q];
+      u[q] += un[q];
     }
+  }
   if (curl_of_u_) {
     if (m.omega_curl.c[0].size() != sub_.size()) m.omega_curl = vpm::make_vector_field(sub_);
     curl(sub_, m.u, m.omega_curl);
