@@ -2,15 +2,16 @@
 // velocity solve, stretching/diffusion, M2P, update; then remeshing and the solve of the new
 // wake) against its baseline, one 3-component unbounded Poisson velocity solve, on 64^3 and
 // 128^3 grids holding vorticity everywhere, 1 and 2 threads. Reported: time per grid point and
-// the process's peak resident memory (VmHWM, reset at the start of each benchmark). Target: step <=
-// 4x three solves; memory < 2 GiB at 128^3.
+// the process's peak resident memory (VmHWM, reset at the start of each benchmark; also per grid
+// point, peak_B_per_point). Target: step <= 4x three solves; memory < 2 GiB at 128^3.
 //
 // The baseline is exactly the solve a step performs: the VpmSolver's own PoissonSolver object
 // (VpmSolver::poisson_solver(): same plans, Green's spectra, threads and grid) applied to the
 // solver's current nodal vorticity, warm (after warm-up steps), over several iterations.
 // BM_Rk3Step also times three such solves after every step (outside the step's timing) and
 // reports the ratio step / (3 solves) of the same iterations (counter step_per_3solves), so the
-// ratio is measured under the same load as the step.
+// ratio is measured under the same load as the step. Its counters ms_<part> are the step's own
+// split (VpmSolver::times(), vpm/times.hpp), ms per step over the timed steps.
 //
 // The step is measured in the steady regime (the previous step's final solve is reused by the
 // next first stage, as in a run), after warm-up steps; the small dt keeps the state close to

@@ -44,10 +44,12 @@ inline Axis axis_nodes(int i0, int m, int n, bool periodic) {
 }
 
 // Tensor-product weights and node indices of one point's stencil (M^3 entries; weight 0 and
-// index 0 for nodes outside an unbounded grid).
+// index 0 for nodes outside an unbounded grid). Index i + n0 j + zstride k (zstride 0: the
+// grid's n0 n1; the P2M target's padded planes otherwise).
 template <int M>
 inline void point_stencil(Kernel kernel, const Grid& g, const std::array<bool, 3>& periodic,
-                          double x, double y, double z, double* w, std::size_t* id) {
+                          double x, double y, double z, double* w, std::size_t* id,
+                          std::size_t zstride = 0) {
   Stencil1 st[3];
   Axis ax[3];
   const double xs[3] = {x, y, z};
@@ -60,7 +62,8 @@ inline void point_stencil(Kernel kernel, const Grid& g, const std::array<bool, 3
         ax[a].idx[b] = 0;
       }
   }
-  const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
+  const std::size_t n0 = std::size_t(g.n[0]);
+  const std::size_t n01 = zstride > 0 ? zstride : n0 * std::size_t(g.n[1]);
   int q = 0;
   for (int kk = 0; kk < M; ++kk) {
     const double wz = st[2].w[kk];
@@ -267,7 +270,6 @@ void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kern
                  const Particles& p, const std::size_t* order, const std::size_t* block_start,
                  int nblocks, bool phased, double inv_h3, const Scatter3& t) {
   const int m = kernel_support(kernel);
-  const std::size_t n01 = std::size_t(g.n[0]) * std::size_t(g.n[1]);
   auto scatter_block = [&](int b) __attribute__((always_inline)) {  // inlined into each clone
     double w[216];
     std::size_t id[216];
@@ -289,13 +291,13 @@ void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kern
         scatter_interior<6>(ps6, t, av);
         continue;
       }
+      // (near an edge: wrapped or clipped; indices straight into the padded target)
       if (m == 4)
-        point_stencil<4>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
+        point_stencil<4>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id, t.plane);
       else
-        point_stencil<6>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id);
+        point_stencil<6>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id, t.plane);
       for (int q3 = 0; q3 < m3; ++q3) {
-        const std::size_t kz = id[q3] / n01, rem = id[q3] - kz * n01;
-        double* v = t.s3 + 3 * (rem + t.plane * kz);
+        double* v = t.s3 + 3 * id[q3];
         v[0] += w[q3] * a0;
         v[1] += w[q3] * a1;
         v[2] += w[q3] * a2;
