@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 
 #include "flapsim/control/period_average.hpp"
 #include "flapsim/core/error.hpp"
@@ -49,6 +50,8 @@ vpm::VectorField total_velocity(vpm::VpmSolver& f) {
     for (double& x : u.c[c]) x += u_inf[c];
   return u;
 }
+
+}  // namespace
 
 /// The control-volume diagnostic of a run. The force of step i is known after step i + 1
 /// (central difference of the impulse): its CSV row waits (pending) until then, and one extra
@@ -136,119 +139,166 @@ class CvRecorder {
   double rho_ = 0, dt_ = 0;
 };
 
-}  // namespace
-
-RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progress) {
-  const auto w0 = std::chrono::steady_clock::now();
-  const CouplingOptions o = apply(spec.model, spec.resolution, spec.domain);
-  CoupledBird bird(o);
-  const double T = 1.0 / o.gait.f;
-  const long spp = std::lround(T / o.dt);
-  const long nsteps = spp * spec.periods;
-  const OutputSpec& os = spec.output;
-  const bool full = os.full;
-  const long snap_every = std::max<long>(1, spp / os.snapshots);
-  RunResult res;
-  res.steps_per_period = spp;
-  res.mb_substeps = o.mb_substeps;
-  res.grid_nodes = bird.flow().grid().size();
-  res.mass = bird.bird().model.total_mass();
-  res.polar = o.polar->describe();
-  res.has_cv = !spec.diagnostics.cv_boxes.empty();
-  std::unique_ptr<CvRecorder> cv;
-  if (res.has_cv)
-    cv = std::make_unique<CvRecorder>(bird, spec.diagnostics, spp, nsteps, spec.periods, res.cv,
-                                      res.last);
-  io::CsvWriter* csv = &out.timeseries(timeseries_columns(res.has_cv), os.series);
-  io::CsvWriter* pts_csv = full ? &out.timeseries(line_point_columns(), "line_points") : nullptr;
+CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progress)
+    : spec_(spec),
+      out_(out),
+      progress_(progress),
+      w0_(std::chrono::steady_clock::now()),
+      o_(apply(spec.model, spec.resolution, spec.domain)),
+      bird_(o_),
+      T_(1.0 / o_.gait.f),
+      spp_(std::lround(T_ / o_.dt)),
+      nsteps_(spp_ * spec.periods),
+      snap_every_(std::max<long>(1, spp_ / spec.output.snapshots)),
+      snaps_(nlohmann::json::array()),
+      period_(T_) {
+  res_.steps_per_period = spp_;
+  res_.mb_substeps = o_.mb_substeps;
+  res_.grid_nodes = bird_.flow().grid().size();
+  res_.mass = bird_.bird().model.total_mass();
+  res_.polar = o_.polar->describe();
+  res_.has_cv = !spec.diagnostics.cv_boxes.empty();
+  if (res_.has_cv)
+    cv_ = std::make_unique<CvRecorder>(bird_, spec.diagnostics, spp_, nsteps_, spec.periods,
+                                       res_.cv, res_.last);
+  const bool full = spec.output.full;
+  csv_ = &out.timeseries(timeseries_columns(res_.has_cv), spec.output.series);
+  pts_csv_ = full ? &out.timeseries(line_point_columns(), "line_points") : nullptr;
   // Frozen wake (figure 12): a snapshot of the slab [frozen_x, frozen_x + U0 dt] after every
   // step (the slabs of successive steps tile the wake exactly at any dt).
-  std::unique_ptr<wake::FrozenWake> frozen;
   if (full && spec.diagnostics.frozen_wake)
-    frozen = std::make_unique<wake::FrozenWake>(bird.flow().grid(), spec.diagnostics.frozen_x,
-                                                o.U0 * o.dt, o.U0);
-  nlohmann::json snaps = nlohmann::json::array();
-  control::PeriodAverage period(T);  // eq. 7 of (F_X, F_Z, M_Y, P), the loads held over a step
+    frozen_ = std::make_unique<wake::FrozenWake>(bird_.flow().grid(), spec.diagnostics.frozen_x,
+                                                 o_.U0 * o_.dt, o_.U0);
+  progress.start(spec.label, nsteps_);
+}
 
-  progress.start(spec.label, nsteps);
-  for (long i = 0; i < nsteps + (cv ? 1 : 0); ++i) {
-    if (i == nsteps) res.times = bird.times();  // the extra step is not part of the run
-    if (cv) cv->before_step(bird);
-    const StepReport r = bird.step();
-    if (r.status != Status::ok) {
-      if (i == nsteps) break;
-      res.status = r.status;
-      res.status_detail = r.status_detail;
-      break;
-    }
-    if (frozen) frozen->add_snapshot(bird.flow().time(), bird.flow().vorticity());
-    if (cv) {
-      cv->after_step(bird, r.t);
-      cv->flush(true, csv);
-      if (i == nsteps) break;
-    }
-    const double tT = r.t / T;
-    if (i == 0) reference_geometry(bird, r, res);
-    count(bird, r, res.health);
-    VecX f(4);
-    f << r.force_line.x(), r.force_line.z(), r.moment_cog.y(), r.power;
-    period.push_held(i * o.dt, (i + 1) * o.dt, f);  // step i's interval: steps tile time
-    if ((i + 1) % spp == 0) {
-      const VecX m = period.mean();
-      res.periods.push_back({m[0], m[1], m[2], m[3]});
-    }
-    const bool last = i >= nsteps - spp;
-    if (last) {
-      res.last.t_over_T.push_back(tT);
-      res.last.FX.push_back(r.force_line.x());
-      res.last.FZ.push_back(r.force_line.z());
-    }
-    if (pts_csv && last) write_line_points(bird, tT, *pts_csv);
-    std::vector<double> row = timeseries_row(r, tT, bird.flow().diagnostics().lcfl);
-    if (cv)
-      cv->hold(i, std::move(row), bird);
-    else
-      csv->row(row);
-    if (full && os.vtk_every > 0 && i % os.vtk_every == 0) {
-      out.poly("lines", i, r.t, lines_poly(bird));
-      out.poly("skeleton", i, r.t, skeleton_poly(bird.bird(), bird.data_at_lines()));
-      out.poly("feathers", i, r.t, feathers_poly(bird.bird(), bird.data_at_lines()));
-    }
-    if (full && os.field_every > 0 && (i + 1) % os.field_every == 0) {
-      vpm::VpmSolver& fl = bird.flow();
-      const vpm::VectorField u = total_velocity(fl);
-      out.field("wake", i + 1, r.t + o.dt, wake_image(fl.grid(), fl.vorticity(), &u));
-    }
-    if (full && last && (i - (nsteps - spp)) % snap_every == 0)
-      snaps.push_back(wing_snapshot(bird, tT));
-    progress.update(i + 1, r.t + o.dt);
-    res.steps = i + 1;
+CoupledRun::~CoupledRun() = default;
+
+void CoupledRun::set_gait_target(const bird::GaitParams& p) {
+  bird_.set_gait_target(bird_.state().t, p);
+}
+
+const bird::GaitParams& CoupledRun::gait_target() const { return bird_.gait().target(); }
+
+bool CoupledRun::run_period() {
+  do {
+    if (!step()) return false;
+  } while (i_ % spp_ != 0);
+  return true;
+}
+
+bool CoupledRun::step() {
+  if (ended_ || i_ >= nsteps_) {
+    ended_ = true;
+    return false;
   }
-  progress.finish();
-  if (cv) {
-    cv->flush(false, csv);  // after a failed step: the row without its CV force
-    cv->finish(res.periods.size());
+  const long i = i_;
+  const OutputSpec& os = spec_.output;
+  const bool full = os.full;
+  if (cv_) cv_->before_step(bird_);
+  const StepReport r = bird_.step();
+  if (r.status != Status::ok) {
+    res_.status = r.status;
+    res_.status_detail = r.status_detail;
+    ended_ = true;
+    return false;
   }
-  if (!(cv && res.steps == nsteps)) res.times = bird.times();
-  res.particles = bird.flow().particles().size();
-  res.health.cfl_violations = bird.flow().cfl_violations();
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  if (frozen && frozen->snapshots() > 0) {  // the computed wake and the frozen one, same time
-    vpm::VpmSolver& f = bird.flow();
-    const vpm::VectorField fz = frozen->assemble(f.time());
+  if (frozen_) frozen_->add_snapshot(bird_.flow().time(), bird_.flow().vorticity());
+  if (cv_) {
+    cv_->after_step(bird_, r.t);
+    cv_->flush(true, csv_);
+  }
+  const double tT = r.t / T_;
+  if (i == 0) reference_geometry(bird_, r, res_);
+  count(bird_, r, res_.health);
+  VecX f(5);
+  f << r.force_line.x(), r.force_line.z(), r.moment_cog.y(), r.power, r.moment_weight_cog.y();
+  period_.push_held(i * o_.dt, (i + 1) * o_.dt, f);  // step i's interval: steps tile time
+  if ((i + 1) % spp_ == 0) {
+    const VecX m = period_.mean();
+    res_.periods.push_back({m[0], m[1], m[2], m[3], m[4]});
+  }
+  const bool last = i >= nsteps_ - spp_;
+  if (last) {
+    res_.last.t_over_T.push_back(tT);
+    res_.last.FX.push_back(r.force_line.x());
+    res_.last.FZ.push_back(r.force_line.z());
+  }
+  if (pts_csv_ && last) write_line_points(bird_, tT, *pts_csv_);
+  std::vector<double> row = timeseries_row(r, tT, bird_.flow().diagnostics().lcfl);
+  if (cv_)
+    cv_->hold(i, std::move(row), bird_);
+  else
+    csv_->row(row);
+  if (full && os.vtk_every > 0 && i % os.vtk_every == 0) {
+    out_.poly("lines", i, r.t, lines_poly(bird_));
+    out_.poly("skeleton", i, r.t, skeleton_poly(bird_.bird(), bird_.data_at_lines()));
+    out_.poly("feathers", i, r.t, feathers_poly(bird_.bird(), bird_.data_at_lines()));
+  }
+  if (full && os.field_every > 0 && (i + 1) % os.field_every == 0) {
+    vpm::VpmSolver& fl = bird_.flow();
+    const vpm::VectorField u = total_velocity(fl);
+    out_.field("wake", i + 1, r.t + o_.dt, wake_image(fl.grid(), fl.vorticity(), &u));
+  }
+  if (full && last && (i - (nsteps_ - spp_)) % snap_every_ == 0)
+    snaps_.push_back(wing_snapshot(bird_, tT));
+  progress_.update(i + 1, r.t + o_.dt);
+  i_ = i + 1;
+  res_.steps = i_;
+  if (i_ >= nsteps_) ended_ = true;
+  return true;
+}
+
+RunResult CoupledRun::finish() {
+  if (finished_) throw std::logic_error("CoupledRun::finish called twice");
+  finished_ = true;
+  ended_ = true;
+  res_.times = bird_.times();
+  // The control volume's last row needs the next step's impulse: one extra step, not part of
+  // the run (its time is not counted; a failed extra step leaves the row without its force).
+  bool closed = false;
+  if (cv_ && res_.status == Status::ok) {
+    cv_->before_step(bird_);
+    const StepReport r = bird_.step();
+    if (r.status == Status::ok) {
+      if (frozen_) frozen_->add_snapshot(bird_.flow().time(), bird_.flow().vorticity());
+      cv_->after_step(bird_, r.t);
+      cv_->flush(true, csv_);
+      closed = true;
+    }
+  }
+  progress_.finish();
+  if (cv_) {
+    if (!closed) cv_->flush(false, csv_);
+    cv_->finish(res_.periods.size());
+  }
+  res_.particles = bird_.flow().particles().size();
+  res_.health.cfl_violations = bird_.flow().cfl_violations();
+  res_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0_).count();
+  const bool full = spec_.output.full;
+  if (frozen_ && frozen_->snapshots() > 0) {  // the computed wake and the frozen one, same time
+    vpm::VpmSolver& f = bird_.flow();
+    const vpm::VectorField fz = frozen_->assemble(f.time());
     const long step = f.step_count();
     const vpm::VectorField u = total_velocity(f);
-    out.field("wake_final", step, f.time(), wake_image(f.grid(), f.vorticity(), &u));
-    out.field("wake_frozen", step, f.time(), wake_image(f.grid(), fz, nullptr));
+    out_.field("wake_final", step, f.time(), wake_image(f.grid(), f.vorticity(), &u));
+    out_.field("wake_frozen", step, f.time(), wake_image(f.grid(), fz, nullptr));
     write_projection(
         f.grid(), f.vorticity(), fz, 2,
-        out.timeseries({"x_m", "y_m", "omega_max_real_1_s", "omega_max_frozen_1_s"}, "wake_top"));
+        out_.timeseries({"x_m", "y_m", "omega_max_real_1_s", "omega_max_frozen_1_s"}, "wake_top"));
     write_projection(
         f.grid(), f.vorticity(), fz, 1,
-        out.timeseries({"x_m", "z_m", "omega_max_real_1_s", "omega_max_frozen_1_s"}, "wake_side"));
+        out_.timeseries({"x_m", "z_m", "omega_max_real_1_s", "omega_max_frozen_1_s"}, "wake_side"));
   }
-  if (full) write_wing_snapshots(out, snaps);
-  return res;
+  if (full) write_wing_snapshots(out_, snaps_);
+  return res_;
+}
+
+RunResult run_coupled(const RunSpec& spec, io::Output& out, io::Progress& progress) {
+  CoupledRun run(spec, out, progress);
+  while (run.step()) {
+  }
+  return run.finish();
 }
 
 }  // namespace flapsim::coupling

@@ -22,9 +22,14 @@
 #pragma once
 
 #include <array>
+#include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "flapsim/control/period_average.hpp"
 #include "flapsim/coupling/resolution.hpp"
 #include "flapsim/coupling/step.hpp"
 #include "flapsim/wake/control_volume.hpp"
@@ -32,7 +37,11 @@
 namespace flapsim::io {
 class Output;
 class Progress;
+class CsvWriter;
 }  // namespace flapsim::io
+namespace flapsim::wake {
+class FrozenWake;
+}
 
 namespace flapsim::coupling {
 
@@ -71,6 +80,7 @@ struct PeriodMean {
   double FX = 0, FZ = 0;  ///< N, lifting lines, frame I
   double MY = 0;          ///< N m, about the CoG
   double P = 0;           ///< W, both wings' joints
+  double MY_weight = 0;   ///< N m, the wings' weight about the CoG (StepReport)
 };
 
 /// The control-volume force's period means (N): the box, the second box, and the lines'
@@ -122,6 +132,69 @@ struct RunResult {
   ControlVolumeSummary cv;
   StageTimes times;
   double wall_s = 0;
+};
+
+class CvRecorder;
+
+/// The coupled run as an object, for whoever drives it: run_coupled steps it to the end; a
+/// controller runs it period by period, reads each period's means and sets a new gait target
+/// between periods (a C² blend: bird/gait.hpp), all in one flow whose wake carries over.
+/// spec.periods is the run's length (its last period gets the per-step record, line_points.csv
+/// and the wing snapshots); finish() may be called earlier. The state is plain members (the
+/// bird, the recorders, the step index), no statics: what a checkpoint would save.
+class CoupledRun {
+ public:
+  /// Builds the model and opens the outputs. Throws InputError for a bad spec.
+  CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progress);
+  ~CoupledRun();
+  CoupledRun(const CoupledRun&) = delete;
+  CoupledRun& operator=(const CoupledRun&) = delete;
+
+  /// One flow step. False (nothing done) once the run has ended: spec.periods done, or a status
+  /// other than ok (result().status says which). Throws RunError for a failed step.
+  bool step();
+  /// Steps to the end of the current period; false if the run ended before it.
+  bool run_period();
+  bool ended() const { return ended_; }
+
+  /// From the current time on, move the gait smoothly to p (both wings; Gait::set_target).
+  void set_gait_target(const bird::GaitParams& p);
+  const bird::GaitParams& gait_target() const;
+
+  CoupledBird& bird() { return bird_; }
+  double period() const { return T_; }  ///< s
+  long steps_per_period() const { return spp_; }
+  long steps_done() const { return i_; }
+  int periods_done() const { return int(res_.periods.size()); }
+  /// Eq. 7 over the last completed period (needs periods_done() > 0).
+  const PeriodMean& last_mean() const { return res_.periods.back(); }
+  /// What the run has measured so far (completed by finish()).
+  const RunResult& result() const { return res_; }
+
+  /// Ends the run: closes the control-volume record (one extra step, not part of the run),
+  /// writes the end-of-run outputs and returns the result. Once only.
+  RunResult finish();
+
+ private:
+  RunSpec spec_;
+  io::Output& out_;
+  io::Progress& progress_;
+  std::chrono::steady_clock::time_point w0_;  // start of the construction (wall time)
+  CouplingOptions o_;
+  CoupledBird bird_;
+  double T_;     // s, flapping period
+  long spp_;     // steps per period
+  long nsteps_;  // steps of spec.periods periods
+  long snap_every_;
+  RunResult res_;
+  std::unique_ptr<CvRecorder> cv_;
+  io::CsvWriter* csv_ = nullptr;
+  io::CsvWriter* pts_csv_ = nullptr;
+  std::unique_ptr<wake::FrozenWake> frozen_;
+  nlohmann::json snaps_;
+  control::PeriodAverage period_;  // eq. 7 of (F_X, F_Z, M_Y, P, M_Y weight), held over a step
+  long i_ = 0;                     // steps done
+  bool ended_ = false, finished_ = false;
 };
 
 /// Runs spec.periods periods. Bird leaving the grid or tumbling ends the run early with that

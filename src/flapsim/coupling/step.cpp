@@ -233,6 +233,10 @@ void CoupledBird::load_the_feathers() {
   const Vec3 v_body = mb::point_velocity(d_lines_, b, com);
   r_.drag_body = geo::body_drag(drag_, o_.rho, Vec3(-o_.U0, 0, 0) - v_body);
   loads_.add(b, com, r_.drag_body);
+  const Vec3 c = cog();
+  for (int f = 0; f < int(m.frames.size()); ++f)
+    if (f != b && m.frames[f].mass > 0)
+      r_.moment_weight_cog += (d_lines_.c_I[f] - c).cross(m.frames[f].mass * m.gravity_I);
   integ_.evaluate(m, motion_, loads_, s_, d_);
   const auto Pj = fb::joint_power(bird_, s_.q, s_.qd, d_.tau);
   for (int side = 0; side < 2; ++side) {

@@ -108,6 +108,10 @@ struct StepReport {
   std::array<Vec3, 2> force_wing{};  ///< N, per wing
   Vec3 moment_cog = Vec3::Zero();    ///< N m, lines' forces + section moments, about CoG
   Vec3 drag_body = Vec3::Zero();     ///< N, eq. 5
+  /// N m, the wings' weight (bones; feathers are massless) about the CoG, frame I: with the
+  /// lines' moment, the moment a free body would feel on average (the inertial part averages
+  /// out over a period of a periodic gait).
+  Vec3 moment_weight_cog = Vec3::Zero();
   std::array<std::array<double, bird::kWingJoints>, 2> tau{};  ///< N m, [side][joint]
   std::array<double, 2> power_wing{};  ///< W, sum tau qd of the 6 joints (+twist work)
   double power = 0;                    ///< W, both wings
@@ -135,6 +139,12 @@ class CoupledBird {
   /// One flow step (stages 1-9). Returns the report of t_n. After a status other than ok the
   /// state is not advanced. Throws RunError for NaN / blow-up (from the solvers).
   const StepReport& step();
+
+  /// From time t_s (s, not before the last call; normally the current state().t) on, both
+  /// wings move smoothly to the gait p (bird::Gait::set_target: a C² blend over
+  /// options().gait_blend_time, so q, q̇, q̈ have no step).
+  void set_gait_target(double t_s, const bird::GaitParams& p) { gait_.set_target(t_s, p); }
+  const bird::Gait& gait() const { return gait_; }
 
   const CouplingOptions& options() const { return o_; }
   const bird::Bird& bird() const { return bird_; }
