@@ -1,0 +1,60 @@
+#include "flapsim/control/trim_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/LU>
+
+namespace flapsim::control {
+
+TrimController::TrimController(const MatX& S, int held, const VecX& F_target,
+                               const TrimControllerOptions& o)
+    : J_(S), held_(held), F_target_(F_target), o_(o) {
+  if (S.cols() != S.rows() + 1 || held < 0 || held >= S.cols())
+    throw std::invalid_argument("TrimController: S must have one column more than rows");
+  if (F_target.size() != S.rows() || o.tolerance.size() != S.rows())
+    throw std::invalid_argument("TrimController: target and tolerance need one value per row");
+}
+
+bool TrimController::converged(const VecX& F) const {
+  return ((F - F_target_).cwiseAbs().array() <= o_.tolerance.array()).all();
+}
+
+VecX TrimController::free_step(const VecX& residual) const {
+  const int n = int(J_.rows());
+  MatX Jf(n, n);
+  for (int c = 0, k = 0; c < J_.cols(); ++c)
+    if (c != held_) Jf.col(k++) = J_.col(c);
+  VecX dq = Jf.fullPivLu().solve(residual);
+  // The trust region: scale the whole step (its direction is the Newton one).
+  const double big = dq.cwiseAbs().maxCoeff();
+  if (big > o_.max_step_rad) dq *= o_.max_step_rad / big;
+  VecX full = VecX::Zero(J_.cols());
+  for (int c = 0, k = 0; c < J_.cols(); ++c)
+    if (c != held_) full[c] = dq[k++];
+  return full;
+}
+
+VecX TrimController::correct(const VecX& q, const VecX& F) {
+  if (o_.broyden && have_last_) {
+    // Broyden's rank-one update: the secant condition J dq = dF along the last step.
+    const VecX dq = q - q_last_, dF = F - F_last_;
+    if (dq.norm() > o_.broyden_min_rad) {
+      J_ += (dF - J_ * dq) * dq.transpose() / dq.squaredNorm();
+      ++updates_;
+    }
+  }
+  q_last_ = q, F_last_ = F, have_last_ = true;
+  return q + free_step(F_target_ - F);
+}
+
+VecX TrimController::move_held(const VecX& q, double value) const {
+  VecX next = q;
+  next[held_] = value;
+  if (!have_last_) return next;
+  // F at the new held value to first order, then the free parameters that cancel the rest.
+  const VecX F_pred = F_last_ + J_ * (next - q_last_);
+  return next + free_step(F_target_ - F_pred);
+}
+
+}  // namespace flapsim::control

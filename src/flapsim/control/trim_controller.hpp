@@ -1,0 +1,55 @@
+// The fixed-body trim controller (the paper's "dedicated controller" of section 4.2): inside one
+// running simulation, after each measured period,
+//   q_free <- q_free + J_ff^-1 (F_target - F_bar)
+// on the free gait parameters (one parameter held, as A_sY in figure 7), with F_bar the period
+// mean (eq. 7) of a period flown at constant gait, J (outputs x parameters) started from the
+// sensitivity matrix S (eq. 8) and corrected by Broyden's rank-one update from successive
+// measurements. A change of the held parameter is predicted by J's column of it, so the next
+// point of a sweep starts from a first-order equilibrium. Steps are limited per parameter (a
+// trust region: S is a local slope). It knows no solver: gaits and forces come in as numbers;
+// the caller flies the gait it returns and reports the next period mean.
+#pragma once
+
+#include "flapsim/core/types.hpp"
+
+namespace flapsim::control {
+
+struct TrimControllerOptions {
+  VecX tolerance;              ///< per output, |F_bar - F_target| <= this (outputs' units)
+  double max_step_rad = 0.1;   ///< largest change of one parameter per update (rad)
+  bool broyden = true;         ///< update J from successive measurements
+  double broyden_min_rad = 0;  ///< skip the update when |dq| is below this (noise, rad)
+};
+
+class TrimController {
+ public:
+  /// S: initial Jacobian (n_out x n_par); held: index of the held parameter; the others are
+  /// free and must be n_out many. Throws std::invalid_argument on sizes.
+  TrimController(const MatX& S, int held, const VecX& F_target, const TrimControllerOptions& o);
+
+  /// True when every |F - F_target| is within the tolerance.
+  bool converged(const VecX& F) const;
+  /// The period mean F measured at the (constant) gait q: updates J from the previous
+  /// measurement (Broyden) and returns the corrected gait (q's held value kept).
+  VecX correct(const VecX& q, const VecX& F);
+  /// Sets the held parameter to value: returns the gait with the free parameters moved by the
+  /// first-order prediction of J from the last measurement (at q) to stay at equilibrium.
+  VecX move_held(const VecX& q, double value) const;
+
+  const MatX& jacobian() const { return J_; }
+  const VecX& target() const { return F_target_; }
+  int held() const { return held_; }
+  int broyden_updates() const { return updates_; }
+
+ private:
+  VecX free_step(const VecX& residual) const;  // J_ff^-1 residual, limited to the trust region
+  MatX J_;
+  int held_;
+  VecX F_target_;
+  TrimControllerOptions o_;
+  bool have_last_ = false;
+  VecX q_last_, F_last_;
+  int updates_ = 0;
+};
+
+}  // namespace flapsim::control
