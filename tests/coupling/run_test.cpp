@@ -3,11 +3,14 @@
 // but the first, the resolution reaches every part of the model.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <string>
+#include <vector>
 
 #include "flapsim/core/error.hpp"
 #include "flapsim/coupling/resolution.hpp"
@@ -36,6 +39,8 @@ RunSpec coarse_spec() {
   s.output.full = false;
   return s;
 }
+
+constexpr double kGaitBlendTimeForTest = bird::kGaitBlendTime;  // s, one period at 4 Hz
 
 std::string temp_dir(const std::string& name) {
   const auto p = std::filesystem::temp_directory_path() / ("flapsim_run_test_" + name);
@@ -111,6 +116,60 @@ TEST(RunCoupled, AControlVolumeInTheOutflowZoneIsBadInput) {
   io::Output out(temp_dir("bad_cv"));
   io::Progress progress(false);
   EXPECT_THROW(run_coupled(s, out, progress), InputError);
+}
+
+/// Largest change of any joint torque between consecutive steps (N m) over the steps [a, b) of
+/// taus (one entry per step: both wings' six joints).
+double max_torque_jump(const std::vector<std::array<std::array<double, 6>, 2>>& taus, long a,
+                       long b) {
+  double m = 0;
+  for (long k = a + 1; k < b; ++k)
+    for (int side = 0; side < 2; ++side)
+      for (int j = 0; j < 6; ++j)
+        m = std::max(m, std::abs(taus[k][side][j] - taus[k - 1][side][j]));
+  return m;
+}
+
+/// Flies 3 periods; at the end of the 2nd the gait target changes (A_sX -5 deg, q0_sY +2 deg).
+/// Returns the max torque jump of the 2nd period (steady flapping) and of the 3rd (the update).
+std::array<double, 2> torque_jumps_across_an_update(double blend_time_s) {
+  RunSpec s = coarse_spec();
+  s.periods = 3;
+  s.model.gait_blend_time = blend_time_s;
+  io::Output out(temp_dir("gait_update"));
+  io::Progress progress(false);
+  CoupledRun run(s, out, progress);
+  std::vector<std::array<std::array<double, 6>, 2>> taus;
+  const long spp = run.steps_per_period();
+  while (run.step()) {
+    taus.push_back(run.bird().report().tau);
+    if (run.steps_done() == 2 * spp) {
+      bird::GaitParams g = run.gait_target();
+      g.A_sX -= 5 * kDegToRad;
+      g.q0_sY += 2 * kDegToRad;
+      run.set_gait_target(g);
+    }
+  }
+  EXPECT_EQ(run.result().status, Status::ok);
+  EXPECT_EQ(run.periods_done(), 3);
+  run.finish();
+  // From the step before the update on, so that the first step of the new gait counts.
+  return {max_torque_jump(taus, spp, 2 * spp), max_torque_jump(taus, 2 * spp - 1, 3 * spp)};
+}
+
+TEST(CoupledRun, AGaitUpdateBetweenPeriodsPutsNoStepIntoTheTorques) {
+  // The blend (bird/gait.hpp) is C^2: q, q-dot and q-ddot stay continuous, so the inverse-
+  // dynamics torques do too, and a step-to-step change is dt times their rate. The blend adds
+  // to the joints' jerk at most 60 Delta / T_b^3 (the quintic's s''' peak): for Delta = 5 deg
+  // over T_b = 0.25 s that is 330 rad/s^3 against the flapping's A omega^3 ~ 1.6e4 rad/s^3
+  // (A_sX = 60 deg at 4 Hz; the elbow's share is the same ratio): ~2 %. The smaller amplitude
+  // lowers the torques' rate. Bound: the steady period's largest jump + 5 % (the 2 % and the
+  // period-to-period change of the flow's loads).
+  const auto blended = torque_jumps_across_an_update(kGaitBlendTimeForTest);
+  EXPECT_LE(blended[1], 1.05 * blended[0])
+      << "steady " << blended[0] << " N m, across the update " << blended[1] << " N m";
+  std::printf("torque jumps: steady period %.4g N m, across the update %.4g N m\n", blended[0],
+              blended[1]);
 }
 
 }  // namespace

@@ -146,6 +146,7 @@ class CoupledBird {
   void set_gait_target(double t_s, const bird::GaitParams& p) { gait_.set_target(t_s, p); }
   const bird::Gait& gait() const { return gait_; }
 
+  const StepReport& report() const { return r_; }  ///< of the last step
   const CouplingOptions& options() const { return o_; }
   const bird::Bird& bird() const { return bird_; }
   const multibody::State& state() const { return s_; }
