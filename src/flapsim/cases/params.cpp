@@ -156,12 +156,12 @@ fb::BirdSpec bird_from(const Params& p, bool feathers) {
 }
 
 // ---- gait (figure 6's values by default) ------------------------------------------------------
-void gait_keys(Schema& s) {
+void gait_keys(Schema& s, const std::array<double, 4>& d) {
   const fb::GaitRelations r;
-  s.real("gait.q0_sY", 5.0, {-90, 90}, "deg", "mean shoulder pitch q0_sY (independent)");
-  s.real("gait.A_sY", 2.0, {-90, 90}, "deg", "shoulder pitch amplitude A_sY (independent)");
-  s.real("gait.A_sX", 60.0, {0, 89}, "deg", "flapping amplitude A_sX (independent)");
-  s.real("gait.q0_sZ", 30.0, {-90, 90}, "deg", "mean shoulder sweep q0_sZ (independent)");
+  s.real("gait.q0_sY", d[0], {-90, 90}, "deg", "mean shoulder pitch q0_sY (independent)");
+  s.real("gait.A_sY", d[1], {-90, 90}, "deg", "shoulder pitch amplitude A_sY (independent)");
+  s.real("gait.A_sX", d[2], {0, 89}, "deg", "flapping amplitude A_sX (independent)");
+  s.real("gait.q0_sZ", d[3], {-90, 90}, "deg", "mean shoulder sweep q0_sZ (independent)");
   s.real("gait.f", 4.0, Schema::positive(), "Hz", "flapping frequency (section 3)");
   s.real("gait.blend_time", fb::kGaitBlendTime, Schema::positive(), "s",
          "duration of a smooth transition when gait parameters change");

@@ -25,6 +25,7 @@
 // the standard air (core/air.hpp).
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "flapsim/bird/bird.hpp"
@@ -54,7 +55,8 @@ void body_keys(scenario::Schema& s);
 /// The bird (anatomy, body roles and pose, gravity; feathers on or off).
 bird::BirdSpec bird_from(const scenario::Params& p, bool feathers);
 
-void gait_keys(scenario::Schema& s);
+/// defaults_deg: q0_sY, A_sY, A_sX, q0_sZ (deg); figure 6's gait unless a kind starts elsewhere.
+void gait_keys(scenario::Schema& s, const std::array<double, 4>& defaults_deg = {5, 2, 60, 30});
 bird::GaitParams gait_from(const scenario::Params& p);
 bird::GaitRelations relations_from(const scenario::Params& p);
 
