@@ -19,3 +19,13 @@ target_link_libraries(validation_params_tests PRIVATE flapsim_options flapsim::a
   GTest::gtest GTest::gtest_main)
 gtest_discover_tests(validation_params_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES LABELS unit TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# `flapsim check` prints the size of a coupled run and refuses one that cannot fit in memory.
+add_test(NAME check.memory_estimate COMMAND flapsim check scenarios/default.toml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(check.memory_estimate PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "flow grid  98 x 37 x 31 = 112406 nodes.*memory     about [0-9.]+ GiB")
+add_test(NAME check.memory_refused COMMAND flapsim check scenarios/default.toml
+  --set resolution.h=0.002 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(check.memory_refused PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "resolution.h: the flow grid of .* needs about .* GiB of memory, and .* available: raise resolution.h")

@@ -3,6 +3,7 @@
 #include "flapsim/io/interrupt.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -175,10 +176,38 @@ int cmd_describe(const std::string& name) {
   return 0;
 }
 
+/// The size of a run (Kind::plan): grid, steps and memory, one line each.
+void print_plan(const nlohmann::json& j) {
+  auto gib = [](double b) { return b / (1024.0 * 1024.0 * 1024.0); };
+  char buf[256];
+  if (j.contains("grid")) {
+    std::snprintf(buf, sizeof buf, "  flow grid  %d x %d x %d = %.0f nodes, h = %g m\n",
+                  j["grid"][0].get<int>(), j["grid"][1].get<int>(), j["grid"][2].get<int>(),
+                  j.value("nodes", 0.0), j.value("h_m", 0.0));
+    std::cout << buf;
+  }
+  if (j.contains("steps")) {
+    std::snprintf(buf, sizeof buf, "  steps      %ld of dt = %.4g s (%ld per period)\n",
+                  j["steps"].get<long>(), j.value("dt_s", 0.0), j.value("steps_per_period", 0L));
+    std::cout << buf;
+  }
+  if (j.contains("memory_estimate_B")) {
+    std::snprintf(buf, sizeof buf, "  memory     about %.3g GiB", gib(j["memory_estimate_B"]));
+    std::cout << buf;
+    if (j.contains("memory_available_B")) {
+      std::snprintf(buf, sizeof buf, " (%.3g GiB available)", gib(j["memory_available_B"]));
+      std::cout << buf;
+    }
+    std::cout << "\n";
+  }
+}
+
 int cmd_check(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
   for (const auto& f : files) {
     const scenario::Scenario sc = scenario::load_scenario(f, sets);
+    const nlohmann::json plan = sc.kind->plan ? sc.kind->plan(sc.params) : nlohmann::json();
     std::cout << f << ": ok (kind " << sc.kind->name << ")\n";
+    if (!plan.is_null()) print_plan(plan);
   }
   return 0;
 }

@@ -335,6 +335,7 @@ FLAPSIM_REGISTER_KIND(ibis_fixed, [] {
   k.validation = true;
   keys(k.schema);
   k.run = run_ibis_fixed;
+  k.plan = [](const Params& p) { return coupled_plan(p, int(p.integer("time.periods"))); };
   k.plot_scripts = std::vector<std::string>({"plot_coupling.py", "render_wake.py"});
   return k;
 }());

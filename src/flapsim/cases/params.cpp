@@ -8,6 +8,7 @@
 #include "flapsim/core/air.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/polar/tabulated.hpp"
+#include "flapsim/vpm/memory.hpp"
 
 namespace flapsim::cases {
 
@@ -363,6 +364,19 @@ coupling::CouplingOptions coupling_from(const Params& p) {
   o.sticky_baseline = p.boolean("extraction.sticky_baseline");
   o.polar = polar_from(p, o.line);
   return o;
+}
+
+nlohmann::json coupled_plan(const scenario::Params& p, int periods) {
+  const coupling::CouplingOptions o =
+      coupling::apply(coupling_from(p), resolution_from(p), domain_from(p));
+  const vpm::MemoryEstimate e = vpm::estimate_memory(o.vpm);
+  const long spp = std::lround(1.0 / (o.gait.f * o.dt));
+  nlohmann::json j{{"grid", o.vpm.grid.n},          {"nodes", e.nodes},
+                   {"h_m", o.vpm.grid.h},           {"dt_s", o.dt},
+                   {"steps_per_period", spp},       {"steps", spp * periods},
+                   {"memory_estimate_B", e.total()}};
+  if (const auto a = vpm::available_memory_bytes()) j["memory_available_B"] = *a;
+  return j;
 }
 
 }  // namespace flapsim::cases

@@ -25,6 +25,8 @@
 // the standard air (core/air.hpp).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <memory>
 
@@ -81,5 +83,8 @@ coupling::OutputSpec output_from(const scenario::Params& p);
 /// The coupled model of the bird kinds: bird, gait, flow, polar (the resolution is applied by
 /// coupling::run_coupled).
 coupling::CouplingOptions coupling_from(const scenario::Params& p);
+/// Kind::plan of the coupled kinds: the grid, steps and memory of the run `periods` long that
+/// coupling_from, resolution_from and domain_from describe.
+nlohmann::json coupled_plan(const scenario::Params& p, int periods);
 
 }  // namespace flapsim::cases

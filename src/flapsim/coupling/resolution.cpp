@@ -1,8 +1,11 @@
 #include "flapsim/coupling/resolution.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/vpm/memory.hpp"
 
 namespace flapsim::coupling {
 
@@ -26,14 +29,25 @@ CouplingOptions apply(const CouplingOptions& model, const Resolution& r, const D
   const double back = d.wake_periods * o.U0 * T + d.outflow_length + d.bird_behind;
   o.vpm.grid.h = h;
   o.vpm.grid.origin = Vec3(-back, -d.half_width, -d.half_height);
-  o.vpm.grid.n = {static_cast<int>(std::ceil((back + d.front) / h)) + 1,
-                  static_cast<int>(std::ceil(2 * d.half_width / h)) + 1,
-                  static_cast<int>(std::ceil(2 * d.half_height / h)) + 1};
+  const double n[3] = {std::ceil((back + d.front) / h) + 1, std::ceil(2 * d.half_width / h) + 1,
+                       std::ceil(2 * d.half_height / h) + 1};
+  if (n[0] * n[1] * n[2] > 4e9)  // before the int casts below
+  {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "h = %g m makes a grid of %.3g nodes (4e9 at most)", h,
+                  n[0] * n[1] * n[2]);
+    throw InputError("resolution.h",
+                     std::string(buf) + ": raise resolution.h or shrink the domain");
+  }
+  o.vpm.grid.n = {static_cast<int>(n[0]), static_cast<int>(n[1]), static_cast<int>(n[2])};
   o.vpm.eps_over_h = r.core_over_h;  // CoupledBird gives the lines the grid's h and core
   o.vpm.outflow.enabled = true;
   o.vpm.outflow.length = d.outflow_length;
   // The zone damps the wake over the time the free stream takes to cross a quarter of it.
   o.vpm.outflow.rate = 4 * o.U0 / d.outflow_length;
+  vpm::check_memory(o.vpm, "resolution.h",
+                    "raise resolution.h, or shrink the domain (domain.front, domain.half_width, "
+                    "domain.half_height, wake.periods)");
   return o;
 }
 

@@ -57,6 +57,10 @@ struct Kind {
   /// Optional: `flapsim export-mjcf FILE.toml` for kinds that hold a multibody model; returns
   /// the MJCF XML text.
   std::function<std::string(const Params&)> export_mjcf;
+  /// Optional: the size of the run without running it, as printed by `flapsim check` (for a
+  /// flow run: "grid" [n0, n1, n2], "nodes", "h_m", "dt_s", "steps", "memory_estimate_B",
+  /// "memory_available_B"). Throws InputError like the run would for input it cannot run.
+  std::function<nlohmann::json(const Params&)> plan;
 };
 
 /// Registers a kind; returns true (for use in a static initialiser). Duplicate names abort.

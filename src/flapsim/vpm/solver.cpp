@@ -11,6 +11,7 @@
 #include <string>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/vpm/memory.hpp"
 #include "flapsim/vpm/solver_impl.hpp"
 
 namespace flapsim::vpm {
@@ -44,6 +45,7 @@ const VpmOptions& validated(const VpmOptions& o) {
       bad("outflow length must be positive and fit in the grid");
     if (!(o.outflow.rate >= 0)) bad("outflow rate must be >= 0");
   }
+  check_memory(o, "vpm options", "use a coarser grid spacing h or a smaller grid");
   return o;
 }
 
