@@ -87,6 +87,7 @@ void VpmSolver::Impl::ensure_wake() {
   {
     ScopedTime st_(times.p2m);
     interp.p2m(p, omega_w);
+    omega_is_prefix = false;
   }
   ScopedTime st_(times.wake_solve);
   poisson.velocity(omega_w, u_w);
@@ -147,7 +148,8 @@ Vec3 VpmSolver::shift_grid(const std::array<int, 3>& cells) { return impl_->shif
 
 void VpmSolver::set_particles(const Particles& p) {
   impl_->p = p;
-  impl_->on_nodes = false;
+  impl_->n_on_nodes = 0;
+  impl_->omega_is_prefix = false;
   impl_->invalidate();
 }
 

@@ -60,13 +60,17 @@ struct VpmSolver::Impl {
   VectorField omega_w, u_w, rhs;        // wake vorticity, velocity (no u_inf), scratch
   VectorField omega_b, u_b, omega_sum;  // bound vorticity, its velocity, wake + bound
   bool has_bound = false, bound_valid = false, wake_valid = false, diag_valid = false;
-  // True while particle q sits exactly on node node_of[q] (after remeshing, until the particles
-  // move or change): then M2P at the particles is a plain read of the nodal values (M4' and M6'
-  // interpolate: W(0) = 1, W(+-1, +-2, ...) = 0).
-  bool on_nodes = false;
+  // Particles [0, n_on_nodes) sit exactly on their nodes node_of[q] (after remeshing, until they
+  // move; particles added since, e.g. a lifting line's shed sheet, come after them): M2P at
+  // them is a plain read of the nodal values (M4' and M6' interpolate: W(0) = 1, W(+-1, +-2,
+  // ...) = 0), and while omega_is_prefix their P2M is omega_w itself, the nodal vorticity they
+  // were made from, so a stage's P2M only has to add the particles after them.
+  std::size_t n_on_nodes = 0;
+  bool omega_is_prefix = false;
   std::vector<std::size_t> node_of;
   std::vector<double> scratch;
-  Particles source_scratch;                                  // deposit: point sources as particles
+  Particles tail;            // stage_fields: the particles added after the remeshed ones
+  Particles source_scratch;  // deposit: point sources as particles
   std::vector<std::pair<std::size_t, double>> source_nodes;  // deposit: one Gaussian's nodes
   std::vector<char> keep;  // post_advection: particle still inside the grid
   std::vector<double> f6;  // stage velocity (no u_inf) and rhs interleaved per node (6 values)
@@ -102,6 +106,8 @@ struct VpmSolver::Impl {
   double stage_fields(int s);
   /// M2P of the stage velocity and right-hand side (f6) at the particles into up, rp.
   void m2p_stage();
+  /// Particles [first, size) of p, copied into out.
+  void tail_particles(std::size_t first, Particles& out) const;
   const Diagnostics& step(double dt);
 
   // ---- after advection (solver_outflow.cpp) --------------------------------------------

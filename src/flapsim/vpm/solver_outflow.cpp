@@ -129,7 +129,8 @@ void VpmSolver::Impl::outflow_closure(double dt, bool remeshing, Diagnostics& d)
           const Vec3 x = g.node(i, j, k);
           p.push({x[0], x[1], x[2]}, {0.0, cy * dv, cz * dv}, dv);
         }
-    on_nodes = false;
+    n_on_nodes = 0;  // (no remeshing this step: the particles have moved anyway)
+    omega_is_prefix = false;
   }
   d.outflow_removed -= added;
   tot_outflow -= added;

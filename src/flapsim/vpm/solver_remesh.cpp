@@ -82,7 +82,8 @@ void VpmSolver::Impl::particles_from_grid(VectorField& omega, double threshold, 
     for (int c = 0; c < 3; ++c) dropped[c] += sdrop[k][c];
     dropped_abs += sdrop[k][3];
   }
-  on_nodes = true;
+  n_on_nodes = p.size();
+  omega_is_prefix = &omega == &omega_w;
 }
 
 void VpmSolver::Impl::reproject(VectorField& w) {

@@ -29,15 +29,18 @@ Vec3 VpmSolver::Impl::shift_grid(const std::array<int, 3>& cells) {
   interp = Interpolator(g, periodic, opt.kernel);
   st = Stencils(g, periodic);
 
-  // Keep the particles whose kernel support lies inside the new grid; on nodes, re-snap them.
-  const std::size_t np = p.size();
+  // Keep the particles whose kernel support lies inside the new grid; on nodes, re-snap them
+  // (those stay the prefix of the particles on nodes, solver_impl.hpp).
+  const std::size_t np = p.size(), n_on = std::min(n_on_nodes, np);
+  std::size_t w_on = 0;
   const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
   Vec3 removed = Vec3::Zero();
   std::size_t w = 0;
   for (std::size_t q = 0; q < np; ++q) {
     std::array<double, 3> x{p.x[0][q], p.x[1][q], p.x[2][q]};
     long ijk[3] = {0, 0, 0};
-    if (on_nodes) {
+    const bool on = q < n_on;
+    if (on) {
       const std::size_t id = node_of[q];
       const long old[3] = {long(id % n0), long((id / n0) % std::size_t(g.n[1])), long(id / n01)};
       for (int a = 0; a < 3; ++a) {
@@ -54,11 +57,16 @@ Vec3 VpmSolver::Impl::shift_grid(const std::array<int, 3>& cells) {
       p.alpha[a][w] = p.alpha[a][q];
     }
     p.vol[w] = p.vol[q];
-    if (on_nodes) node_of[w] = g.index(int(ijk[0]), int(ijk[1]), int(ijk[2]));
+    if (on) {
+      node_of[w] = g.index(int(ijk[0]), int(ijk[1]), int(ijk[2]));
+      ++w_on;
+    }
     ++w;
   }
   p.resize(w);
-  if (on_nodes) node_of.resize(w);
+  n_on_nodes = w_on;
+  node_of.resize(w_on);
+  omega_is_prefix = false;  // omega_w is the old grid's
   tot_lost += removed;
   // The nodal fields belong to the old grid: recomputed on first use. The bound vorticity is
   // forgotten (set it again before the next step).

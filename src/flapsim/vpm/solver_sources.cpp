@@ -65,7 +65,7 @@ void VpmSolver::add_particles(const std::vector<Vec3>& x_D, const std::vector<Ve
   ScopedTime st_(m.times.sources);
   FLAPSIM_CHECK(x_D.size() == alpha.size(), "add_particles: one strength per point");
   const Grid& g = m.opt.grid;
-  m.on_nodes = false;
+  // The new particles come after the others: those on nodes stay the prefix (solver_impl.hpp).
   if (smoothing == 0.0) {
     for (const Vec3& x : x_D) m.check_inside(x, "add_particles");
     for (std::size_t i = 0; i < x_D.size(); ++i)

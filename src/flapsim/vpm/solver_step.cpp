@@ -48,7 +48,8 @@ const Diagnostics& VpmSolver::Impl::step(double dt) {
       ScopedTime st_(times.m2p);
       m2p_stage();
     }
-    on_nodes = false;  // the update below moves the particles
+    n_on_nodes = 0;  // the update below moves the particles
+    omega_is_prefix = false;
     ScopedTime st_(times.rk_update);
     const double A = kA[s], B = kB[s];
     const long long n = static_cast<long long>(np);
@@ -139,7 +140,14 @@ double VpmSolver::Impl::stage_fields(int s) {
   } else {
     {
       ScopedTime st_(times.p2m);
-      interp.p2m(p, omega_w);
+      if (s == 0 && omega_is_prefix && n_on_nodes <= p.size()) {
+        // omega_w is the nodal vorticity of the remeshed particles: add the ones after them.
+        tail_particles(n_on_nodes, tail);
+        interp.p2m(tail, omega_w, true);
+      } else {
+        interp.p2m(p, omega_w);
+      }
+      omega_is_prefix = false;
     }
     ScopedTime st_(times.stage_solve);
     if (has_bound) {
@@ -162,9 +170,10 @@ double VpmSolver::Impl::stage_fields(int s) {
 // M2P of the stage velocity and right-hand side (f6, interleaved) at the particles into up, rp.
 void VpmSolver::Impl::m2p_stage() {
   const std::size_t np = p.size();
-  if (on_nodes) {
-    FLAPSIM_CHECK(node_of.size() == np, "vpm: particle-node map out of date");
-    const long long n = static_cast<long long>(np);
+  const std::size_t n_on = std::min(n_on_nodes, np);
+  if (n_on > 0) {
+    FLAPSIM_CHECK(node_of.size() >= n_on, "vpm: particle-node map out of date");
+    const long long n = static_cast<long long>(n_on);
     const std::size_t* nd = node_of.data();
     const double* f = f6.data();
     double* u0 = up[0].data();
@@ -183,11 +192,24 @@ void VpmSolver::Impl::m2p_stage() {
       r1[q] = v[4];
       r2[q] = v[5];
     }
-    return;
   }
-  interp.m2p_interleaved(
-      f6.data(), 6, {p.x[0].data(), p.x[1].data(), p.x[2].data()}, np,
-      {up[0].data(), up[1].data(), up[2].data(), rp[0].data(), rp[1].data(), rp[2].data()});
+  if (n_on == np) return;
+  const std::size_t o = n_on;  // the particles after those on nodes: interpolated
+  interp.m2p_interleaved(f6.data(), 6, {p.x[0].data() + o, p.x[1].data() + o, p.x[2].data() + o},
+                         np - o,
+                         {up[0].data() + o, up[1].data() + o, up[2].data() + o, rp[0].data() + o,
+                          rp[1].data() + o, rp[2].data() + o});
+}
+
+// Particles [first, size) of p into out (their positions, strengths and volumes).
+void VpmSolver::Impl::tail_particles(std::size_t first, Particles& out) const {
+  const std::size_t n = p.size() - first;
+  out.resize(n);
+  for (int a = 0; a < 3; ++a) {
+    std::copy(p.x[a].begin() + first, p.x[a].end(), out.x[a].begin());
+    std::copy(p.alpha[a].begin() + first, p.alpha[a].end(), out.alpha[a].begin());
+  }
+  std::copy(p.vol.begin() + first, p.vol.end(), out.vol.begin());
 }
 
 }  // namespace flapsim::vpm
