@@ -217,20 +217,33 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
   const int nc = int(ncplx);
   double* rb = reinterpret_cast<double*>(buf);
   // x and y: one z-plane k < n2 at a time (single-threaded plans executed by the OpenMP threads
-  // on each plane, so copy, x and y transforms of a plane stay in cache).
+  // on each plane, so copy, x and y transforms of a plane stay in cache). With Estimate, FFTW
+  // picks buffered sub-plans for lengths with factors 5 or 7 (196 = 4 * 49, 80 = 8 * 10), which
+  // allocate their buffer at every execution; forbidding them (a planner restriction, still
+  // deterministic) makes the x and y passes of the default run's grid ~15 % faster. The z plans
+  // (stride 1, in the scratch) keep them: there FFTW's buffered codelets are the fast ones.
+  // Lengths FFTW cannot plan without buffering (some odd ones) fall back to the plain flags.
   fftw_plan_with_nthreads(1);
-  {  // x: r2c in place on the lines j < n1 of a plane (the others are zero padding)
-    fftw_iodim dim{M[0], 1, 1};
-    fftw_iodim hm[2] = {{n[1], 2 * x, x}, {ncomp, 2 * nc, nc}};
-    p.fx = fftw_plan_guru_dft_r2c(1, &dim, 2, hm, rb, buf, flags);
-    fftw_iodim hb[2] = {{n[1], x, 2 * x}, {ncomp, nc, 2 * nc}};
-    p.bx = fftw_plan_guru_dft_c2r(1, &dim, 2, hb, buf, rb, flags | FFTW_DESTROY_INPUT);
-  }
-  {  // y: all kx of a plane
-    fftw_iodim dim{m1, x, x};
-    fftw_iodim hm[2] = {{x, 1, 1}, {ncomp, nc, nc}};
-    p.fy = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, flags);
-    p.by = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, flags);
+  const unsigned no_buffering = flags & FFTW_ESTIMATE ? FFTW_NO_BUFFERING : 0u;
+  for (const unsigned xy : {flags | no_buffering, flags}) {
+    {  // x: r2c in place on the lines j < n1 of a plane (the others are zero padding)
+      fftw_iodim dim{M[0], 1, 1};
+      fftw_iodim hm[2] = {{n[1], 2 * x, x}, {ncomp, 2 * nc, nc}};
+      p.fx = fftw_plan_guru_dft_r2c(1, &dim, 2, hm, rb, buf, xy);
+      fftw_iodim hb[2] = {{n[1], x, 2 * x}, {ncomp, nc, 2 * nc}};
+      p.bx = fftw_plan_guru_dft_c2r(1, &dim, 2, hb, buf, rb, xy | FFTW_DESTROY_INPUT);
+    }
+    {  // y: all kx of a plane
+      fftw_iodim dim{m1, x, x};
+      fftw_iodim hm[2] = {{x, 1, 1}, {ncomp, nc, nc}};
+      p.fy = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, xy);
+      p.by = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, xy);
+    }
+    if ((p.fx && p.bx && p.fy && p.by) || xy == flags) break;
+    for (fftw_plan* q : {&p.fx, &p.bx, &p.fy, &p.by}) {
+      if (*q) fftw_destroy_plan(*q);
+      *q = nullptr;
+    }
   }
   {  // z: chunks of kZChunk columns in the scratch (contiguous transforms, stride 1)
     const int d = int(D), cs = kZChunk * d;
