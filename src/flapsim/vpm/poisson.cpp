@@ -4,9 +4,10 @@
 //
 // Spectral layout (per component, x fastest): X = M0/2+1 complex values along x (r2c), M1 along
 // y, n2 planes along z, where M >= 2n (even) on an unbounded axis and n on a periodic one
-// (poisson.hpp, "Padded length"). The z transforms (length M2) run on a per-thread contiguous
-// copy of a chunk of (kx, ky) columns, zero-padded there, so the buffer never holds the padded
-// z planes, and only the planes k < n2 are copied back. The Green's spectra
+// (poisson.hpp, "Padded length"). The y and z transforms run at stride 1 on a per-thread
+// contiguous copy of a block of columns (FFTW's Estimate plans on strided data copy through small
+// buffers): the padding is zeroed there, so the buffer never holds the padded z planes, and
+// only the lines needed next are copied back. The Green's spectra
 // are even (G) or odd along one axis (grad G) in every index, so they are stored "folded":
 // F_d = M_d/2+1 real values per axis, looked up at min(m, M-m) with the sign of m for the odd ones.
 #include "flapsim/vpm/poisson.hpp"
@@ -41,7 +42,10 @@ void init_fftw_threads() {
 }
 
 struct Plans {
-  fftw_plan fx = nullptr, fy = nullptr, by = nullptr, bx = nullptr;  // x (r2c/c2r) and y passes
+  fftw_plan fx = nullptr, bx = nullptr;  // x pass (r2c/c2r), in place on the lines of a plane
+  // y pass, per plane and component on blocks of kZChunk kx columns (and the remainder) copied
+  // into the thread's scratch (column l at l * D1, contiguous).
+  fftw_plan fy = nullptr, by = nullptr, fy_rem = nullptr, by_rem = nullptr;
   // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) on a
   // per-thread scratch (column c of component q at q * kZChunk * D + c * D, contiguous) with
   // single-threaded plans, so that forward z, the multiply and backward z stay in cache.
@@ -129,8 +133,9 @@ struct PoissonSolver::Impl {
   std::array<int, 3> n{}, M{}, F{};
   std::array<bool, 3> unb{};
   std::size_t X = 0, ncplx = 0;  // complex length along x; complex values per component
-  std::size_t P = 0;  // stride between z-planes (complex values): X * M1 + padding (see ctor)
-  std::size_t D = 0;  // stride between the scratch columns of the z pass: M2 + padding
+  std::size_t P = 0;   // stride between z-planes (complex values): X * M1 + padding (see ctor)
+  std::size_t D = 0;   // stride between the scratch columns of the z pass: M2 + padding
+  std::size_t D1 = 0;  // stride between the scratch columns of the y pass: M1 + padding
   fftw_complex* buf = nullptr;         // 3 * ncplx
   std::vector<fftw_complex*> scratch;  // per thread, 3 * kZChunk * D
   // Folded spectra for the z pass, z fastest: G at zidx(f0, f1, f2), the three grad G spectra
@@ -149,7 +154,9 @@ struct PoissonSolver::Impl {
   void backward(std::vector<double>* const* out, int ncomp, const Plans& p);
   template <class Mul>
   void z_pass(int ncomp, const Plans& p, const Mul& mul);
+  void y_pass(fftw_complex* b, fftw_complex* t, const Plans& p, bool forward) const;
   void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
+  std::size_t scratch_size() const { return std::max(3 * kZChunk * D, kZChunk * D1); }
   std::size_t zidx(int f0, int f1, int f2) const {
     return std::size_t(f2) + std::size_t(F[2]) * (std::size_t(f0) + std::size_t(F[0]) * f1);
   }
@@ -176,17 +183,18 @@ PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt
     }
   }
   X = std::size_t(F[0]);
-  // The z transforms run down columns with stride P. With P = X * M1 and M1 a power of two,
+  // The z pass reads and writes columns with stride P. With P = X * M1 and M1 a power of two,
   // the P * 16 bytes stride is a multiple of 4 KiB, so every element of a column maps to the
-  // same cache set and the z pass thrashes the caches (a 128^3 solve took 5x longer than with
-  // FFTW_MEASURE plans, which buffer). One cache line of padding per plane spreads them.
+  // same cache set and thrashes the caches. One cache line of padding per plane spreads them
+  // (likewise the scratch strides D, D1 and the component stride).
   P = unaliased(X * std::size_t(M[1]));
   ncplx = unaliased(P * std::size_t(n[2]));
   D = unaliased(std::size_t(M[2]));
+  D1 = unaliased(std::size_t(M[1]));
   nthreads = o.threads > 0 ? o.threads : omp_get_max_threads();
   buf = alloc_buffer(3 * ncplx, nthreads);
   scratch.resize(nthreads);  // each 64-byte aligned, as the plans require (made on scratch[0])
-  const std::size_t sb = (3 * kZChunk * D * sizeof(fftw_complex) + 63) / 64 * 64;
+  const std::size_t sb = (scratch_size() * sizeof(fftw_complex) + 63) / 64 * 64;
   for (fftw_complex*& t : scratch) {
     t = static_cast<fftw_complex*>(std::aligned_alloc(64, sb));
     FLAPSIM_CHECK(t != nullptr, "PoissonSolver: out of memory for the z scratch");
@@ -206,7 +214,8 @@ PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt
 PoissonSolver::Impl::~Impl() {
   std::lock_guard<std::mutex> lock(fftw_mutex());
   for (Plans* p : {&p3, &p1})
-    for (fftw_plan q : {p->fx, p->fy, p->by, p->bx, p->zf, p->zb, p->zf_rem, p->zb_rem})
+    for (fftw_plan q :
+         {p->fx, p->fy, p->by, p->bx, p->fy_rem, p->by_rem, p->zf, p->zb, p->zf_rem, p->zb_rem})
       if (q) fftw_destroy_plan(q);
   std::free(buf);
   for (fftw_complex* t : scratch) std::free(t);
@@ -233,14 +242,22 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
       fftw_iodim hb[2] = {{n[1], x, 2 * x}, {ncomp, nc, 2 * nc}};
       p.bx = fftw_plan_guru_dft_c2r(1, &dim, 2, hb, buf, rb, xy | FFTW_DESTROY_INPUT);
     }
-    {  // y: all kx of a plane
-      fftw_iodim dim{m1, x, x};
-      fftw_iodim hm[2] = {{x, 1, 1}, {ncomp, nc, nc}};
-      p.fy = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_FORWARD, xy);
-      p.by = fftw_plan_guru_dft(1, &dim, 2, hm, buf, buf, FFTW_BACKWARD, xy);
+    {  // y: blocks of kZChunk kx columns in the scratch (contiguous transforms, stride 1)
+      const int d1 = int(D1), rem = x % kZChunk;
+      fftw_iodim dim{m1, 1, 1};
+      fftw_iodim hm{std::min(kZChunk, x), d1, d1};
+      fftw_complex* t = scratch[0];
+      p.fy = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_FORWARD, xy);
+      p.by = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_BACKWARD, xy);
+      if (rem > 0 && x > kZChunk) {
+        hm.n = rem;
+        p.fy_rem = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_FORWARD, xy);
+        p.by_rem = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_BACKWARD, xy);
+      }
     }
-    if ((p.fx && p.bx && p.fy && p.by) || xy == flags) break;
-    for (fftw_plan* q : {&p.fx, &p.bx, &p.fy, &p.by}) {
+    const bool rem_ok = x % kZChunk == 0 || x <= kZChunk || (p.fy_rem && p.by_rem);
+    if ((p.fx && p.bx && p.fy && p.by && rem_ok) || xy == flags) break;
+    for (fftw_plan* q : {&p.fx, &p.bx, &p.fy, &p.by, &p.fy_rem, &p.by_rem}) {
       if (*q) fftw_destroy_plan(*q);
       *q = nullptr;
     }
@@ -261,7 +278,8 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     }
     fftw_plan_with_nthreads(nthreads);
   }
-  FLAPSIM_CHECK(p.fx && p.fy && p.zf && p.zb && p.by && p.bx,
+  FLAPSIM_CHECK(p.fx && p.fy && p.zf && p.zb && p.by && p.bx &&
+                    (X % kZChunk == 0 || X <= std::size_t(kZChunk) || (p.fy_rem && p.by_rem)),
                 "PoissonSolver: FFTW planning failed");
 }
 
@@ -371,9 +389,10 @@ void PoissonSolver::Impl::build_green() {
 }
 
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
-  const std::size_t x = X, m1 = M[1], plane = P;
+  const std::size_t x = X, plane = P;
 #pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (int k = 0; k < n[2]; ++k) {  // (the z padding is zeroed in the scratch of z_pass)
+  for (int k = 0; k < n[2]; ++k) {  // (the y and z padding are zeroed in the scratch)
+    fftw_complex* t = scratch[omp_get_thread_num()];
     for (int c = 0; c < ncomp; ++c) {
       fftw_complex* b = buf + c * ncplx;
       const double* src = in[c]->data();
@@ -382,12 +401,40 @@ void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncom
         std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n[0]);
         std::memset(line + n[0], 0, sizeof(double) * (2 * x - n[0]));
       }
-      if (m1 > std::size_t(n[1]))  // y padding
-        std::memset(b + x * n[1] + plane * k, 0, sizeof(fftw_complex) * x * (m1 - n[1]));
     }
     fftw_complex* b = buf + plane * k;
     fftw_execute_dft_r2c(p.fx, reinterpret_cast<double*>(b), b);
-    fftw_execute_dft(p.fy, b, b);
+    for (int c = 0; c < ncomp; ++c) y_pass(b + c * ncplx, t, p, true);
+  }
+}
+
+// y transforms of one plane b of one component, kZChunk kx columns at a time through the
+// scratch t: forward reads the rows j < n1 (the others are zero padding, zeroed in t) and writes
+// all M1; backward reads all M1 and writes the rows j < n1 (the only ones the c2r needs).
+void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& p,
+                                 bool forward) const {
+  const std::size_t x = X, d1 = D1, m1 = M[1];
+  const std::size_t rows_in = forward ? n[1] : m1, rows_out = forward ? m1 : n[1];
+  for (std::size_t x0 = 0; x0 < x; x0 += kZChunk) {
+    const std::size_t len = std::min<std::size_t>(kZChunk, x - x0);
+    const bool full = len == std::size_t(kZChunk) || x <= std::size_t(kZChunk);
+    for (std::size_t j = 0; j < rows_in; ++j)
+      for (std::size_t l = 0; l < len; ++l) {
+        t[l * d1 + j][0] = b[j * x + x0 + l][0];
+        t[l * d1 + j][1] = b[j * x + x0 + l][1];
+      }
+    if (rows_in < m1)
+      for (std::size_t l = 0; l < len; ++l)
+        std::memset(t + l * d1 + rows_in, 0, sizeof(fftw_complex) * (m1 - rows_in));
+    if (forward)
+      fftw_execute_dft(full ? p.fy : p.fy_rem, t, t);
+    else
+      fftw_execute_dft(full ? p.by : p.by_rem, t, t);
+    for (std::size_t j = 0; j < rows_out; ++j)
+      for (std::size_t l = 0; l < len; ++l) {
+        b[j * x + x0 + l][0] = t[l * d1 + j][0];
+        b[j * x + x0 + l][1] = t[l * d1 + j][1];
+      }
   }
 }
 
@@ -443,7 +490,8 @@ void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, c
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (int k = 0; k < n[2]; ++k) {
     fftw_complex* b = buf + plane * k;
-    fftw_execute_dft(p.by, b, b);
+    fftw_complex* t = scratch[omp_get_thread_num()];
+    for (int c = 0; c < ncomp; ++c) y_pass(b + c * ncplx, t, p, false);
     fftw_execute_dft_c2r(p.bx, b, reinterpret_cast<double*>(b));
     for (int c = 0; c < ncomp; ++c) {
       const fftw_complex* bc = buf + c * ncplx;
@@ -467,7 +515,7 @@ std::array<int, 3> PoissonSolver::transform_lengths() const { return impl_->M; }
 std::size_t PoissonSolver::bytes() const {
   const Impl& m = *impl_;
   std::size_t b = buffer_bytes(3 * m.ncplx) + sizeof(Impl);
-  b += m.scratch.size() * 3 * kZChunk * m.D * sizeof(fftw_complex);
+  b += m.scratch.size() * m.scratch_size() * sizeof(fftw_complex);
   b += (m.Gz.capacity() + m.Sz.capacity()) * sizeof(double);
   for (int d = 0; d < 3; ++d)
     b += m.fold[d].capacity() * sizeof(int) + m.sgn[d].capacity() * sizeof(double);
