@@ -227,10 +227,10 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
   double* rb = reinterpret_cast<double*>(buf);
   // x and y: one z-plane k < n2 at a time (single-threaded plans executed by the OpenMP threads
   // on each plane, so copy, x and y transforms of a plane stay in cache). With Estimate, FFTW
-  // picks buffered sub-plans for lengths with factors 5 or 7 (196 = 4 * 49, 80 = 8 * 10), which
-  // allocate their buffer at every execution; forbidding them (a planner restriction, still
-  // deterministic) makes the x and y passes of the default run's grid ~15 % faster. The z plans
-  // (stride 1, in the scratch) keep them: there FFTW's buffered codelets are the fast ones.
+  // picks buffered sub-plans for lengths with factors 5 or 7 (196 = 4 * 49), which allocate
+  // their buffer at every execution; the x and y plans forbid them (a planner restriction, still
+  // deterministic; as fast within the noise on the default run's grid, without those
+  // allocations). The z plans keep them: there FFTW's buffered codelets are the fast ones (128^3).
   // Lengths FFTW cannot plan without buffering (some odd ones) fall back to the plain flags.
   fftw_plan_with_nthreads(1);
   const unsigned no_buffering = flags & FFTW_ESTIMATE ? FFTW_NO_BUFFERING : 0u;
