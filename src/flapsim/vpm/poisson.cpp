@@ -98,32 +98,12 @@ int fft_length(int n) {
   return m;
 }
 
-int order(GreenKernel k) {
-  switch (k) {
-    case GreenKernel::Hej2:
-      return 2;
-    case GreenKernel::Hej4:
-      return 4;
-    case GreenKernel::Hej6:
-      return 6;
-    case GreenKernel::Hej8:
-      return 8;
-  }
-  return 2;
-}
+// GreenKernel lists Hej2, Hej4, Hej6, Hej8 in order of their convergence order.
+int order(GreenKernel k) { return 2 + 2 * static_cast<int>(k); }
 
 const char* to_string(GreenKernel k) {
-  switch (k) {
-    case GreenKernel::Hej2:
-      return "Hej2";
-    case GreenKernel::Hej4:
-      return "Hej4";
-    case GreenKernel::Hej6:
-      return "Hej6";
-    case GreenKernel::Hej8:
-      return "Hej8";
-  }
-  return "?";
+  static const char* const names[] = {"Hej2", "Hej4", "Hej6", "Hej8"};
+  return names[static_cast<int>(k)];
 }
 
 struct PoissonSolver::Impl {
