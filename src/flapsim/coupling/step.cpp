@@ -84,6 +84,8 @@ CoupledBird::CoupledBird(const CouplingOptions& o)
     if (es.tangent_baseline >= 0) baseline_[side] = es.tangent_baseline;
     contour_prev_[side] = geo::build_wing_contour(wing_points(bird_, d_, side));
   }
+  mb::forward_kinematics(m, s_.q, s_.qd, d_lines_);  // the state at t = 0
+  cog0_ = cog();
 }
 
 CoupledBird::~CoupledBird() = default;
@@ -275,7 +277,24 @@ void CoupledBird::advance_flow() {
   flow_->set_bound_vorticity(px_, pa_, 0.0);
   ll::end_step(lines_);
   flow_->step(o_.dt);
+  if (o_.follow_body) {
+    const std::array<int, 3> want = follow_cells(cog() - cog0_, o_.vpm.grid.h, shift_);
+    if (want != shift_) {
+      flow_->shift_grid({want[0] - shift_[0], want[1] - shift_[1], want[2] - shift_[2]});
+      shift_ = want;
+    }
+  }
   r_.particles = flow_->particles().size();
+}
+
+std::array<int, 3> follow_cells(const Vec3& drift_m, double h, const std::array<int, 3>& current) {
+  std::array<int, 3> c = current;
+  for (int a = 0; a < 3; ++a) {
+    const double cells = drift_m[a] / h - current[a];  // drift relative to the grid, in cells
+    if (cells > 1.0) c[a] += int(std::floor(cells));
+    if (cells < -1.0) c[a] -= int(std::floor(-cells));
+  }
+  return c;
 }
 
 void total_load(const mb::Loads& loads, const mb::Data& d, const Vec3& o, Vec3& force,

@@ -82,6 +82,12 @@ struct CouplingOptions {
   /// Line point velocities from the contour's motion under each section (default; geometry::
   /// contour_motion) or, false, from the line points' finite differences (the paper's scheme).
   bool contour_velocities = true;
+  /// The domain follows the bird: after each step the grid is moved by whole cells
+  /// (vpm::VpmSolver::shift_grid) when the body's CoG has drifted more than one cell from where
+  /// it sat in the grid at the start (follow_cells), so that a free bird stays where the
+  /// domain was sized for it; vorticity leaving at the back is removed (counted), nothing is
+  /// lost at the front. Off by default (a fixed bird never drifts).
+  bool follow_body = false;
   vpm::VpmOptions vpm;           ///< grid, kernels, outflow; u_inf and nu are set from U0, nu
   liftingline::LineParams line;  ///< rho, nu, spacing, delta, particle_volume set from above
   std::shared_ptr<const polar::Polar> polar;  ///< AS6092 (TabulatedPolar)
@@ -160,6 +166,8 @@ class CoupledBird {
   const std::array<geometry::LiftingLine, 2>& extracted() const { return line_; }
   vpm::VpmSolver& flow() { return *flow_; }
   const StageTimes& times() const { return times_; }
+  /// Cells the grid has moved so far to follow the body (CouplingOptions::follow_body).
+  const std::array<int, 3>& grid_shift_cells() const { return shift_; }
   long steps() const { return n_; }
   Vec3 cog() const;  ///< m, body centre of gravity at the last line solve
 
@@ -195,9 +203,18 @@ class CoupledBird {
   std::vector<std::vector<Vec3>> u_flow_;       ///< [side][point]
   std::vector<liftingline::VortexParticle> shed_, bound_;
   StageTimes times_;
+  Vec3 cog0_ = Vec3::Zero();    ///< m, the body's CoG at the start (follow_body)
+  std::array<int, 3> shift_{};  ///< cells the grid has moved (follow_body)
   StepReport r_;
   long n_ = 0;
 };
+
+/// The grid shift that keeps a body followed (CouplingOptions::follow_body): per axis, the
+/// whole cells (of h m) by which the grid should have moved for a drift of drift_m (m, frame D,
+/// from the start) given that it has moved `current` cells. A dead band of one cell around the
+/// current position keeps a bird oscillating about a cell boundary from moving the grid to and
+/// fro: the grid moves only once the drift is more than a cell away from it.
+std::array<int, 3> follow_cells(const Vec3& drift_m, double h, const std::array<int, 3>& current);
 
 /// Sum of the applied point loads about point o (m): total force (N) and moment (N m), frame I.
 /// loads' points are converted with the kinematics d (positions of the frames).
