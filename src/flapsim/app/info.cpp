@@ -1,6 +1,8 @@
 #include <fftw3.h>
 #include <omp.h>
 
+#include <cstdlib>
+
 #include <Eigen/Core>
 #include <sstream>
 #include <thread>
@@ -45,7 +47,8 @@ std::string info_text(int threads) {
   os << "  MPI          not found at build time\n";
 #endif
   os << "  OpenMP       " << _OPENMP << ", " << omp_get_num_procs() << " processors, running with "
-     << threads << " threads\n";
+     << threads << " threads, OMP_WAIT_POLICY="
+     << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(unset)") << "\n";
   os << "  toml++       " << TOML_LIB_MAJOR << "." << TOML_LIB_MINOR << "." << TOML_LIB_PATCH
      << "\n";
   os << "  CLI11        " << CLI11_VERSION << "\n";

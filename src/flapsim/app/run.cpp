@@ -78,6 +78,7 @@ RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
   s["scenario_file"] = sc.params.file();
   s["resolved_scenario"] = "scenario.resolved.toml";
   s["threads"] = threads;
+  s["omp_wait_policy"] = std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "";
   s["started_utc"] = iso_now();
   s["status"] = "running";  // a folder whose summary still says this is not a finished result
   out.write_summary();
