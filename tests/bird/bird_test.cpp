@@ -51,7 +51,7 @@ TEST(Bird, ExtendedWingLiesAlongTheSpan) {
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 1 : -1;
     const Vec3 sh = fb::shoulder_position(b, d, side);
-    EXPECT_NEAR((sh - Vec3(0, s * a.shoulder_B.y(), 0)).norm(), 0, 1e-15);
+    EXPECT_NEAR((sh - Vec3(a.shoulder_B.x(), s * a.shoulder_B.y(), 0)).norm(), 0, 1e-15);
     EXPECT_NEAR((fb::elbow_position(b, d, side) - sh - Vec3(0, s * a.l_arm, 0)).norm(), 0, 1e-15);
     EXPECT_NEAR(
         (fb::wrist_position(b, d, side) - sh - Vec3(0, s * (a.l_arm + a.l_forearm), 0)).norm(), 0,
@@ -78,8 +78,8 @@ TEST(Bird, PositiveFlapMovesBothWingsDown) {
   q[b.wing[0].coord[fb::kShoulderZ]] = 0.3;
   q[b.wing[1].coord[fb::kShoulderZ]] = 0.3;
   mb::forward_kinematics(b.model, q, d);
-  EXPECT_LT(fb::wingtip_position(b, d, 0).x(), -0.05);
-  EXPECT_LT(fb::wingtip_position(b, d, 1).x(), -0.05);
+  for (int side = 0; side < 2; ++side)
+    EXPECT_LT(fb::wingtip_position(b, d, side).x() - fb::shoulder_position(b, d, side).x(), -0.05);
 }
 
 // The left wing with the same coordinates is the mirror image of the right one through XZ.

@@ -31,7 +31,7 @@ TEST(Mjcf, RigidSkeletonHasSevenBodiesAndEighteenJoints) {
     total += std::stod((*it)[1]);
   EXPECT_NEAR(total, 1.2, 1e-14);
   // The left shoulder is turned by π about Y.
-  EXPECT_NE(x.find("name=\"left_arm\" pos=\"0 -0.0541 0\" quat=\"0 0 1 0\""), std::string::npos);
+  EXPECT_NE(x.find("name=\"left_arm\" pos=\"0.19 -0.0541 0\" quat=\"0 0 1 0\""), std::string::npos);
 }
 
 TEST(Mjcf, FreeJointOption) {

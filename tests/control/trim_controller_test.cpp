@@ -63,7 +63,7 @@ TEST(TrimController, MovingTheHeldParameterPredictsTheNextEquilibrium) {
   VecX q = control_test::example_q_eq();
   for (int k = 0; k < 20 && !c.converged(model(q)); ++k) q = c.correct(q, model(q));
   ASSERT_TRUE(c.converged(model(q)));
-  c.correct(q, model(q));  // the measurement at the converged gait (what the run reports)
+  c.observe(q, model(q));  // the measurement at the converged gait (what the run reports)
   const double step = 2.0 * M_PI / 180;
   const VecX before = model(q);
   const VecX q_next = c.move_held(q, q[1] + step);

@@ -25,6 +25,9 @@ namespace {
 RunSpec coarse_spec() {
   RunSpec s;
   s.model.gait = test::figure6();
+  // The shoulders at X = 0 of the domain, where its defaults expect the wings (as the
+  // scenarios' body.x default).
+  s.model.bird.body_lock[0] = -s.model.bird.anatomy.shoulder_B.x();
   const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
   s.model.polar = std::make_shared<polar::TabulatedPolar>(
       polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",

@@ -262,8 +262,9 @@ void run_ibis_equilibrium(const Params& p, scenario::RunContext& ctx) {
     R.add_row("minimum power", b.P, "W",
               fmt("at A_sY = %.3g deg (parabola vertex %.3g deg)", b.A_sY * kRadToDeg,
                   vertex * kRadToDeg));
-    R.check("minimum of power inside the range", inside,
-            inside ? "" : "at an end of the A_sY list: the power still falls beyond it");
+    if (points.size() >= 3)  // a minimum inside needs three points at least
+      R.check("minimum of power inside the range", inside,
+              inside ? "" : "at an end of the A_sY list: the power still falls beyond it");
   }
   write_json(ctx.out, "equilibrium.json", J);
   ctx.result.reference = {

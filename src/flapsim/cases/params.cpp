@@ -135,10 +135,14 @@ void body_keys(Schema& s) {
   for (int k = 0; k < 6; ++k)
     s.boolean(std::string("body.free_") + kBodyCoord[k], false,
               std::string("free the body coordinate ") + kBodyCoord[k] + " (default locked)");
+  // The body's X defaults to minus the default shoulder X: the wings then sit where the
+  // domain's defaults (coupling::Domain, the wake boxes) expect them, X -0.33..0 m.
+  const double x0 = -fb::AnatomySpec::ibis().shoulder_B.x();
   for (int k = 0; k < 6; ++k)
-    s.real(std::string("body.") + kBodyCoord[k], 0.0, {}, k < 3 ? "m" : "deg",
+    s.real(std::string("body.") + kBodyCoord[k], k == 0 ? x0 : 0.0, {}, k < 3 ? "m" : "deg",
            std::string("body ") + kBodyCoord[k] + (k < 3 ? " in the domain frame" : " angle") +
-               ": lock value, or start value if free");
+               ": lock value, or start value if free" +
+               (k == 0 ? " (default: minus the default shoulder X, the shoulders at X = 0)" : ""));
 }
 
 fb::BirdSpec bird_from(const Params& p, bool feathers) {

@@ -35,7 +35,7 @@ VecX TrimController::free_step(const VecX& residual) const {
   return full;
 }
 
-VecX TrimController::correct(const VecX& q, const VecX& F) {
+void TrimController::observe(const VecX& q, const VecX& F) {
   if (o_.broyden && have_last_) {
     // Broyden's rank-one update: the secant condition J dq = dF along the last step.
     const VecX dq = q - q_last_, dF = F - F_last_;
@@ -45,7 +45,11 @@ VecX TrimController::correct(const VecX& q, const VecX& F) {
     }
   }
   q_last_ = q, F_last_ = F, have_last_ = true;
-  return q + free_step(F_target_ - F);
+}
+
+VecX TrimController::next() const {
+  if (!have_last_) throw std::logic_error("TrimController::next before any observation");
+  return q_last_ + free_step(F_target_ - F_last_);
 }
 
 VecX TrimController::move_held(const VecX& q, double value) const {

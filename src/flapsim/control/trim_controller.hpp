@@ -30,10 +30,17 @@ class TrimController {
   /// True when every |F - F_target| is within the tolerance.
   bool converged(const VecX& F) const;
   /// The period mean F measured at the (constant) gait q: updates J from the previous
-  /// measurement (Broyden) and returns the corrected gait (q's held value kept).
-  VecX correct(const VecX& q, const VecX& F);
-  /// Sets the held parameter to value: returns the gait with the free parameters moved by the
-  /// first-order prediction of J from the last measurement (at q) to stay at equilibrium.
+  /// measurement (Broyden) and keeps it for next() and move_held().
+  void observe(const VecX& q, const VecX& F);
+  /// The corrected gait after the last observation (its held value kept): a Newton step.
+  VecX next() const;
+  /// observe(q, F), then next().
+  VecX correct(const VecX& q, const VecX& F) {
+    observe(q, F);
+    return next();
+  }
+  /// Sets the held parameter of the gait q to value, the free ones moved by the first-order
+  /// prediction of J from the last observation so as to stay at equilibrium.
   VecX move_held(const VecX& q, double value) const;
 
   const MatX& jacobian() const { return J_; }
