@@ -111,8 +111,8 @@ def plot_equilibrium(out):
                    label="minimum power %.1f W" % m["P_W"])
     ax[3].legend(fontsize=8)
     ax[-1].set_xlabel("$A_{sY}$ (deg)")
-    fig.suptitle("Ibis, body fixed: equilibrium gaits and power (cf. paper fig. 7; h = %g m)"
-                 % E["h_m"])
+    fig.suptitle("Ibis, body fixed: equilibrium gaits and power\n(cf. paper fig. 7; h = %g m)"
+                 % E["h_m"], fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "plots", "equilibrium_fig7.png"), dpi=110)
     plt.close(fig)

@@ -34,11 +34,11 @@ namespace fc = flapsim::control;
 using scenario::Params;
 using scenario::Schema;
 
-// S of the default bird (h = 5 cm, base gait (5, 5, 40, 30) deg; ibis-identify): rows F_Z, F_X,
-// M_Y (N/deg, N/deg, N m/deg), columns q0_sY, A_sY, A_sX, q0_sZ. docs/control.md.
-const std::vector<double> kDefaultS_per_deg = {-1.24,  0.0036,  -0.0453, 0.216,    //
-                                               -0.130, -0.0336, 0.109,   -0.0245,  //
-                                               -0.152, -0.016,  0.0337,  -0.0436};
+// S of the default bird (h = 5 cm, base gait (5, 5, 40, 30) deg, 4th period; ibis-identify's
+// S.csv): rows F_Z, F_X, M_Y (N/deg, N/deg, N m/deg), columns q0_sY, A_sY, A_sX, q0_sZ.
+const std::vector<double> kDefaultS_per_deg = {-1.0964,  0.15924,   0.016403, 0.15367,    //
+                                               -0.14383, -0.017901, 0.10331,  -0.032027,  //
+                                               0.069699, -0.029082, 0.039852, -0.081928};
 
 void equilibrium_keys(Schema& s) {
   controlled_bird_keys(s, {2.5, 1, 28, 30});
