@@ -156,6 +156,7 @@ std::array<double, 2> torque_jumps_across_an_update(double blend_time_s) {
   EXPECT_EQ(run.result().status, Status::ok);
   EXPECT_EQ(run.periods_done(), 3);
   run.finish();
+  if (taus.size() < std::size_t(3 * spp)) return {0.0, HUGE_VAL};  // a failed run fails the check
   // From the step before the update on, so that the first step of the new gait counts.
   return {max_torque_jump(taus, spp, 2 * spp), max_torque_jump(taus, 2 * spp - 1, 3 * spp)};
 }
