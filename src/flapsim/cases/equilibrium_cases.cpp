@@ -41,7 +41,8 @@ const std::vector<double> kDefaultS_per_deg = {-1.0964,  0.15924,   0.016403, 0.
                                                0.069699, -0.029082, 0.039852, -0.081928};
 
 void equilibrium_keys(Schema& s) {
-  controlled_bird_keys(s, {2.5, 1, 28, 30});
+  // The start gait: near the equilibrium at A_sY = 1 deg of the default bird (docs/control.md).
+  controlled_bird_keys(s, {2.77, 1, 22.1, 31});
   s.reals("equilibrium.A_sY", std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}, -1, {-90, 90}, "deg",
           "the held A_sY of each equilibrium, in the order flown");
   s.reals("equilibrium.S", kDefaultS_per_deg, 12, {}, "N/deg, N*m/deg",
