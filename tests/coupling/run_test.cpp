@@ -25,6 +25,9 @@ namespace {
 RunSpec coarse_spec() {
   RunSpec s;
   s.model.gait = test::figure6();
+  // The shoulders at X = 0 of the domain, where its defaults expect the wings (as the
+  // scenarios' body.x default).
+  s.model.bird.body_lock[0] = -s.model.bird.anatomy.shoulder_B.x();
   const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
   s.model.polar = std::make_shared<polar::TabulatedPolar>(
       polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",
@@ -153,6 +156,7 @@ std::array<double, 2> torque_jumps_across_an_update(double blend_time_s) {
   EXPECT_EQ(run.result().status, Status::ok);
   EXPECT_EQ(run.periods_done(), 3);
   run.finish();
+  if (taus.size() < std::size_t(3 * spp)) return {0.0, HUGE_VAL};  // a failed run fails the check
   // From the step before the update on, so that the first step of the new gait counts.
   return {max_torque_jump(taus, spp, 2 * spp), max_torque_jump(taus, 2 * spp - 1, 3 * spp)};
 }
