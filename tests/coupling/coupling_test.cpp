@@ -20,26 +20,7 @@ namespace fb = flapsim::bird;
 
 using test::figure6;
 
-CouplingOptions tiny_options() {
-  CouplingOptions o;
-  o.bird.feathers = true;
-  o.gait = figure6();
-  const double h = 0.1;  // tiny grid: speed, not accuracy
-  o.dt = 0.25 / 40;      // U0 dt = 0.94 h
-  o.mb_substeps = 10;
-  o.line_points = 9;
-  const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
-  o.polar = std::make_shared<polar::TabulatedPolar>(
-      polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",
-                                   d + "as6092_Re180k_N9.pol", d + "as6092_Re250k_N9.pol"}));
-  o.vpm.grid.h = h;  // also the lines' shedding spacing, core (eps_over_h h) and particle volume
-  o.vpm.grid.origin = Vec3(-1.5, -1.0, -0.9);
-  o.vpm.grid.n = {21, 21, 19};
-  o.vpm.outflow.enabled = true;
-  o.vpm.outflow.length = 0.4;
-  o.vpm.outflow.rate = 100;
-  return o;
-}
+using test::tiny_options;
 
 TEST(CoupledStep, RunsStepsWithFiniteForcesAndLift) {
   CoupledBird c(tiny_options());

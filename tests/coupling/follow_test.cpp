@@ -8,32 +8,13 @@
 #include <string>
 
 #include "flapsim/coupling/step.hpp"
-#include "flapsim/polar/tabulated.hpp"
 #include "flapsim/vpm/solver.hpp"
 #include "settled_bird.hpp"
 
 namespace flapsim::coupling {
 namespace {
 
-CouplingOptions tiny() {
-  CouplingOptions o;
-  o.bird.feathers = true;
-  o.gait = test::figure6();
-  o.dt = 0.25 / 40;
-  o.mb_substeps = 10;
-  o.line_points = 9;
-  const std::string d = std::string(FLAPSIM_SOURCE_DIR) + "/data/airfoils/";
-  o.polar = std::make_shared<polar::TabulatedPolar>(
-      polar::load_tabulated_polar({d + "as6092_Re100k_N9.pol", d + "as6092_Re140k_N9.pol",
-                                   d + "as6092_Re180k_N9.pol", d + "as6092_Re250k_N9.pol"}));
-  o.vpm.grid.h = 0.1;
-  o.vpm.grid.origin = Vec3(-1.5, -1.0, -0.9);
-  o.vpm.grid.n = {23, 21, 19};
-  o.vpm.outflow.enabled = true;
-  o.vpm.outflow.length = 0.4;
-  o.vpm.outflow.rate = 100;
-  return o;
-}
+CouplingOptions tiny() { return test::tiny_options(23); }  // 2 cells more ahead of the bird
 
 // Max over 8 steps of |F_a - F_b| / |F_a| between a bird whose grid stays and one whose grid
 // moves two cells forward after step 3 and back after step 6.
