@@ -293,6 +293,8 @@ FLAPSIM_REGISTER_KIND(ibis_identify, [] {
   k.validation = true;
   identify_keys(k.schema);
   k.run = run_ibis_identify;
+  // One of its runs (identify.period periods each; the runs go one after the other).
+  k.plan = [](const Params& p) { return coupled_plan(p, int(p.integer("identify.period"))); };
   k.plot_scripts = {"plot_control.py"};
   return k;
 }());

@@ -282,6 +282,9 @@ FLAPSIM_REGISTER_KIND(ibis_equilibrium, [] {
   k.validation = true;
   equilibrium_keys(k.schema);
   k.run = run_ibis_equilibrium;
+  // The grid and memory of its one run; its length depends on how fast each point converges
+  // (steps: one period).
+  k.plan = [](const Params& p) { return coupled_plan(p, 1); };
   k.plot_scripts = {"plot_control.py"};
   return k;
 }());
