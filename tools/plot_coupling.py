@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of a coupled run (scenario kind `ibis-fixed`), analogues of the paper's figs. 14 and 4.
+"""Figures of a coupled run (scenario kinds `ibis-fixed`, `ibis-trim`), analogues of the paper's figs. 14 and 4.
 
 Usage: /usr/bin/python3 tools/plot_coupling.py OUTDIR
 
@@ -117,7 +117,7 @@ def plot_forces(out, d, fine=None):
         a.set_ylabel(lab)
         a.legend(loc="upper right", fontsize=7)
     ax[-1].set_xlabel("t/T in the last period (0 = mid-downstroke; shaded: downstroke)")
-    fig.suptitle("Ibis, body fixed: forces over a period, lifting line vs wake (cf. paper fig. 14)")
+    fig.suptitle("Ibis: forces over the last period, lifting line vs wake (cf. paper fig. 14)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "plots", "coupling_forces.png"), dpi=120)
     plt.close(fig)

@@ -221,6 +221,9 @@ void polar_keys(Schema& s) {
            "tau = polar.lag_chords c/|V|; makes the line's solution unique, "
            "polar/separation.hpp) or quasi-steady (the static polar, the paper's model)");
   s.real("polar.lag_chords", 4.0, {0.01, 100}, "", "separation lag tau = this x c / |V_perp|");
+  s.boolean("polar.section_moment", true,
+            "the airfoil's pitching moment C_M about the quarter chord acts on the wing (false: "
+            "forces only, as in the paper's force transfer, section 2.3)");
 }
 
 std::shared_ptr<const polar::Polar> polar_from(const Params& p, liftingline::LineParams& line) {
@@ -232,6 +235,7 @@ std::shared_ptr<const polar::Polar> polar_from(const Params& p, liftingline::Lin
   auto polar = std::make_shared<polar::TabulatedPolar>(polar::load_tabulated_polar(files, ext));
   line.separation_lag.enabled = p.string("polar.stall") == "separation-lag";
   line.separation_lag.chords = p.real("polar.lag_chords");
+  line.section_moment = p.boolean("polar.section_moment");
   if (line.separation_lag.enabled && ext.model != polar::ExtensionModel::kFlatPlate)
     throw InputError(p.where("polar.stall"),
                      "separation-lag needs polar.extension = flat-plate (its separated lift is the "

@@ -114,8 +114,11 @@ BirdControlVolume::BirdControlVolume(CoupledBird& bird, const std::vector<wake::
   impl_->u = vpm::make_vector_field(sub_);
   impl_->u_new = vpm::make_vector_field(sub_);
   impl_->u_inf = vo.u_inf;
-  const double rho = bird.options().rho;
-  for (const wake::Box& b : boxes) cv_.emplace_back(sub_, b, x_ref_D, rho);
+  rho_ = bird.options().rho;
+  x_ref_ = x_ref_D;
+  boxes_ = boxes;
+  flow_origin_ = g.origin;
+  for (const wake::Box& b : boxes) cv_.emplace_back(sub_, b, x_ref_D, rho_);
 }
 
 BirdControlVolume::~BirdControlVolume() = default;
@@ -127,6 +130,19 @@ void BirdControlVolume::before_step(CoupledBird& bird) {
   const vpm::VectorField& w = f.vorticity();
   const vpm::VectorField& u = f.wake_velocity();
   Impl& m = *impl_;
+  const Vec3 moved = g.origin - flow_origin_;
+  if (moved.norm() > 1e-9 * g.h) {  // the grid followed the bird: the boxes go with it
+    flow_origin_ = g.origin;
+    sub_.origin += moved;
+    m.interp = std::make_unique<vpm::Interpolator>(sub_, std::array<bool, 3>{false, false, false},
+                                                   f.options().kernel);
+    cv_.clear();
+    for (wake::Box& b : boxes_) {
+      b.lo += moved, b.hi += moved;
+      cv_.emplace_back(sub_, b, x_ref_, rho_);
+    }
+    ++moves_;
+  }
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < sub_.n[2]; ++k)
     for (int j = 0; j < sub_.n[1]; ++j) {

@@ -20,6 +20,10 @@
 //                  sources lie inside the sub-grid, so this is the free-space solution, the
 //                  same as on the whole grid) and pushes the sum to each box's
 //                  ControlVolumeForce.
+// A grid that follows the bird (CouplingOptions::follow_body) carries the boxes with it: when
+// the flow grid has moved by whole cells, before_step() moves the boxes by as much and starts
+// their impulse record afresh (eq. 17's time derivative needs three samples of one box: the
+// two rows around a move have no force).
 // Cost per step: one vector Poisson solve on the sub-grid (a fraction of the flow grid), the
 // P2M of a step's particles and the box integrals (docs/PERFORMANCE.md, "Coupling").
 #pragma once
@@ -57,12 +61,19 @@ class BirdControlVolume {
   double seconds() const { return seconds_; }
   /// Particles of the sheet and bound lines that fell outside the sub-grid (should be 0).
   long particles_outside() const { return outside_; }
+  /// Times the boxes moved with the grid.
+  int moves() const { return moves_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   vpm::Grid sub_;
   std::vector<wake::ControlVolumeForce> cv_;
+  std::vector<wake::Box> boxes_;  ///< m, frame D, where they are now
+  Vec3 x_ref_ = Vec3::Zero();
+  double rho_ = 0;
+  Vec3 flow_origin_ = Vec3::Zero();  ///< m, the flow grid's origin the boxes are placed on
+  int moves_ = 0;
   bool curl_of_u_ = false;
   double seconds_ = 0;
   long outside_ = 0;

@@ -72,10 +72,9 @@ class CvRecorder {
                                               d.cv_curl_u);
     for (std::size_t k = 0; k < cv_->boxes(); ++k) sum.boxes.push_back(cv_->box(k).snapped_box());
     sum.sub_grid_nodes = cv_->sub_grid().n;
-    for (int k = 0; k < periods; ++k) means_.emplace_back(bird.options().dt * spp);
+    sums_.assign(periods, VecX::Zero(9));
     counts_.assign(periods, 0);
     rho_ = bird.options().rho;
-    dt_ = bird.options().dt;
   }
   void before_step(CoupledBird& bird) { cv_->before_step(bird); }
   void after_step(CoupledBird& bird, double t_n) { cv_->after_step(bird, t_n); }
@@ -101,7 +100,7 @@ class CvRecorder {
     if (std::isfinite(F.x())) {  // means over the steps that have a CV force
       VecX v(9);
       v << F, F2, pending_drag_;
-      means_[pending_step_ / spp_].push_held(pending_step_ * dt_, (pending_step_ + 1) * dt_, v);
+      sums_[pending_step_ / spp_] += v;
       ++counts_[pending_step_ / spp_];
     }
     if (pending_step_ >= nsteps_ - spp_) {
@@ -115,11 +114,11 @@ class CvRecorder {
   void finish(std::size_t periods) {
     sum_.seconds = cv_->seconds();
     sum_.particles_outside = cv_->particles_outside();
-    for (std::size_t k = 0; k < periods && k < means_.size(); ++k) {
+    for (std::size_t k = 0; k < periods && k < sums_.size(); ++k) {
       CvPeriodMean m;
       m.n = counts_[k];
       if (m.n > 0) {
-        const VecX v = means_[k].mean();
+        const VecX v = sums_[k] / m.n;
         m.F = v.segment<3>(0), m.F_long = v.segment<3>(3), m.D_profile = v.segment<3>(6);
       }
       sum_.periods.push_back(m);
@@ -131,12 +130,15 @@ class CvRecorder {
   long spp_, nsteps_;
   ControlVolumeSummary& sum_;
   LastPeriod& last_;
-  std::vector<control::PeriodAverage> means_;  // one per period
-  std::vector<int> counts_;                    // steps with a CV force, per period
-  std::vector<double> pending_;                // CSV row of the previous step
+  // Per period: the sum of the CV rows and their number. The mean is over the steps that have
+  // a force (all of them but the first of the run and the two around a move of the boxes: the
+  // loads are held over a step, so with every step present this is eq. 7 exactly).
+  std::vector<VecX> sums_;
+  std::vector<int> counts_;      // steps with a CV force, per period
+  std::vector<double> pending_;  // CSV row of the previous step
   long pending_step_ = 0;
   Vec3 pending_drag_ = Vec3::Zero();
-  double rho_ = 0, dt_ = 0;
+  double rho_ = 0;
 };
 
 CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progress)
@@ -214,18 +216,22 @@ bool CoupledRun::step() {
   const double tT = r.t / T_;
   if (i == 0) reference_geometry(bird_, r, res_);
   count(bird_, r, res_.health);
-  VecX f(5);
-  f << r.force_line.x(), r.force_line.z(), r.moment_cog.y(), r.power, r.moment_weight_cog.y();
+  VecX f(11);
+  f << r.force_line.x(), r.force_line.z(), r.moment_cog.y(), r.power, r.moment_weight_cog.y(),
+      r.power_aero, r.power_dampers, r.drag_body.x(), r.v_cg.x(), r.v_cg.z(), r.pitch;
   period_.push_held(i * o_.dt, (i + 1) * o_.dt, f);  // step i's interval: steps tile time
   if ((i + 1) % spp_ == 0) {
     const VecX m = period_.mean();
-    res_.periods.push_back({m[0], m[1], m[2], m[3], m[4]});
+    res_.periods.push_back({m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10]});
   }
   const bool last = i >= nsteps_ - spp_;
   if (last) {
     res_.last.t_over_T.push_back(tT);
     res_.last.FX.push_back(r.force_line.x());
     res_.last.FZ.push_back(r.force_line.z());
+    res_.last.x_cg.push_back(r.x_cg.x());
+    res_.last.z_cg.push_back(r.x_cg.z());
+    res_.last.pitch.push_back(r.pitch);
   }
   t_io = std::chrono::steady_clock::now();
   if (pts_csv_ && last) write_line_points(bird_, tT, *pts_csv_);
@@ -234,12 +240,13 @@ bool CoupledRun::step() {
     cv_->hold(i, std::move(row), bird_);
   else
     csv_->row(row);
-  if (full && os.vtk_every > 0 && i % os.vtk_every == 0) {
+  const bool phases = os.field_phases > 0;
+  if (full && (phases ? at_phase(i) : os.vtk_every > 0 && i % os.vtk_every == 0)) {
     out_.poly("lines", i, r.t, lines_poly(bird_));
     out_.poly("skeleton", i, r.t, skeleton_poly(bird_.bird(), bird_.data_at_lines()));
     out_.poly("feathers", i, r.t, feathers_poly(bird_.bird(), bird_.data_at_lines()));
   }
-  if (full && os.field_every > 0 && (i + 1) % os.field_every == 0) {
+  if (full && (phases ? at_phase(i + 1) : os.field_every > 0 && (i + 1) % os.field_every == 0)) {
     vpm::VpmSolver& fl = bird_.flow();
     const vpm::VectorField u = total_velocity(fl);
     out_.field("wake", i + 1, r.t + o_.dt, wake_image(fl.grid(), fl.vorticity(), &u));
@@ -252,6 +259,14 @@ bool CoupledRun::step() {
   res_.steps = i_;
   if (i_ >= nsteps_) ended_ = true;
   return true;
+}
+
+bool CoupledRun::at_phase(long n) const {
+  const long n0 = nsteps_ - spp_;
+  const int k_max = spec_.output.field_phases;
+  for (int k = 0; k <= k_max; ++k)
+    if (n == n0 + std::lround(double(k) * double(spp_) / k_max)) return true;
+  return false;
 }
 
 RunResult CoupledRun::finish() {

@@ -63,6 +63,10 @@ struct OutputSpec {
   int vtk_every = 4;                  ///< steps between line/skeleton/feathers VTK (0: none)
   int field_every = 21;               ///< steps between wake .vti (0: none)
   int snapshots = 8;                  ///< wing snapshots over the last period
+  /// > 0: the wake fields and the bird's VTK only at t/T = k / field_phases (k = 0 ..
+  /// field_phases, the nearest steps) of the last period, instead of every field_every and
+  /// vtk_every steps (figure 11's instants of a long run).
+  int field_phases = 0;
 };
 
 struct RunSpec {
@@ -81,6 +85,12 @@ struct PeriodMean {
   double MY = 0;          ///< N m, about the CoG
   double P = 0;           ///< W, both wings' joints
   double MY_weight = 0;   ///< N m, the wings' weight about the CoG (StepReport)
+  double P_aero = 0;      ///< W, the lines' work on the air
+  double P_dampers = 0;   ///< W, dissipated by the feather dampers
+  double FX_body = 0;     ///< N, the body drag's X component (eq. 5; < 0)
+  /// The flight state: the whole bird's CG velocity (m/s, frame D; v_Z > 0 sinking) and the
+  /// body's pitch (rad, nose up > 0); the means of their values at the steps' line solves.
+  double vX = 0, vZ = 0, theta = 0;
 };
 
 /// The control-volume force's period means (N): the box, the second box, and the lines'
@@ -94,6 +104,7 @@ struct CvPeriodMean {
 struct LastPeriod {
   std::vector<double> t_over_T, FX, FZ;                      ///< lines
   std::vector<double> FX_cv, FZ_cv, DX_profile, DZ_profile;  ///< control volume (if on)
+  std::vector<double> x_cg, z_cg, pitch;  ///< the bird's CG (m, frame D) and pitch (rad)
 };
 
 /// How the solvers fared over the run.
@@ -196,8 +207,9 @@ class CoupledRun {
   io::CsvWriter* pts_csv_ = nullptr;
   std::unique_ptr<wake::FrozenWake> frozen_;
   nlohmann::json snaps_;
-  control::PeriodAverage period_;  // eq. 7 of (F_X, F_Z, M_Y, P, M_Y weight), held over a step
+  control::PeriodAverage period_;  // eq. 7 of the PeriodMean's quantities, held over a step
   long i_ = 0;                     // steps done
+  bool at_phase(long n) const;     // time index n is one of the last period's field phases
   bool ended_ = false, finished_ = false;
 };
 

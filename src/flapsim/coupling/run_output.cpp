@@ -22,7 +22,8 @@ std::vector<std::string> timeseries_columns(bool with_cv) {
   for (const char* n :
        {"P_right_W", "P_left_W", "P_W", "P_aero_W", "newton_iterations", "newton_residual",
         "converged", "extraction_iterations", "extraction_attempts", "extraction_fallbacks",
-        "extraction_baseline_switches", "particles", "lcfl"})
+        "extraction_baseline_switches", "particles", "lcfl", "P_dampers_W", "x_cg_m", "z_cg_m",
+        "vx_cg_m_s", "vz_cg_m_s", "pitch_deg"})
     cols.push_back(n);
   if (with_cv)
     for (const char* n : {"FX_cv_N", "FY_cv_N", "FZ_cv_N", "FX_cv_long_N", "FZ_cv_long_N",
@@ -49,7 +50,8 @@ std::vector<double> timeseries_row(const StepReport& r, double t_over_T, double 
              {r.power_wing[0], r.power_wing[1], r.power, r.power_aero, double(r.newton_iterations),
               r.newton_residual, r.converged ? 1.0 : 0.0, double(r.extraction_iterations),
               double(r.extraction_attempts), double(r.extraction_fallbacks),
-              double(r.extraction_baseline_switches), double(r.particles), lcfl});
+              double(r.extraction_baseline_switches), double(r.particles), lcfl, r.power_dampers,
+              r.x_cg.x(), r.x_cg.z(), r.v_cg.x(), r.v_cg.z(), r.pitch * kRadToDeg});
   return row;
 }
 

@@ -62,7 +62,14 @@ CoupledBird::CoupledBird(const CouplingOptions& o)
   o_.line.spacing = h;
   o_.line.delta = o_.vpm.eps_over_h * h;
   o_.line.particle_volume = h * h * h;
-  motion_ = fb::gait_motion(bird_, gait_, gait_);
+  body_.role = o.bird.body_role;
+  body_q0_ = o.bird.body_lock;
+  // The gait drives the wings; body coordinates switched to Prescribed fly straight.
+  motion_ = [this, gait = fb::gait_motion(bird_, gait_, gait_)](double t, VecX& q, VecX& qd,
+                                                                VecX& qdd) {
+    gait(t, q, qd, qdd);
+    body_prescribed(t, q, qd, qdd);
+  };
   const mb::Model& m = bird_.model;
   motion_(0.0, s_.q, s_.qd, qdd_);
   fb::settle_feathers(bird_, s_);
@@ -89,6 +96,54 @@ CoupledBird::CoupledBird(const CouplingOptions& o)
 }
 
 CoupledBird::~CoupledBird() = default;
+
+void CoupledBird::body_prescribed(double t, VecX& q, VecX& qd, VecX& qdd) const {
+  for (int i = 0; i < 6; ++i)
+    if (body_.role[i] == mb::Role::Prescribed) {
+      const int c = bird_.body_coord[i];
+      q[c] = body_q0_[i] + body_.rate[i] * (t - body_t0_);
+      qd[c] = body_.rate[i];
+      qdd[c] = 0.0;
+    }
+}
+
+void CoupledBird::set_body_motion(const BodyMotion& motion) {
+  mb::ModelBuilder b(bird_.model);
+  for (int i = 0; i < 6; ++i) {
+    const int c = bird_.body_coord[i];
+    const mb::Role r = motion.role[i];
+    if (r != mb::Role::Locked && r != mb::Role::Prescribed && r != mb::Role::Free)
+      throw InputError("coupling", std::string("body coordinate '") + fb::body_coord_name(i) +
+                                       "': role must be Locked, Prescribed or Free");
+    double lock = 0.0;
+    if (r == mb::Role::Locked) lock = s_.q[c], s_.qd[c] = 0.0;
+    if (r == mb::Role::Prescribed) body_q0_[i] = s_.q[c], s_.qd[c] = motion.rate[i];
+    b.set_role(c, r, lock);
+  }
+  body_ = motion;
+  body_t0_ = s_.t;
+  // The model's roles are constant: a new model, and the integrator and dynamics scratch sized
+  // for its free coordinates (the kinematics of the last line solve stay valid).
+  bird_.model = b.build();
+  integ_ = mb::Integrator(bird_.model);
+  d_ = mb::Data(bird_.model);
+}
+
+void CoupledBird::bird_cg(const mb::Data& d, Vec3& x, Vec3& v) const {
+  const mb::Model& m = bird_.model;
+  x.setZero();
+  v.setZero();
+  double M = 0;
+  for (int f = 0; f < int(m.frames.size()); ++f) {
+    const double mf = m.frames[f].mass;
+    if (mf <= 0) continue;
+    x += mf * d.c_I[f];
+    v += mf * mb::point_velocity(d, f, m.frames[f].com);
+    M += mf;
+  }
+  x /= M;
+  v /= M;
+}
 
 Vec3 CoupledBird::cog() const {
   const int b = bird_.body;
@@ -127,6 +182,8 @@ bool CoupledBird::pose_at_t_n() {
   // The bird must be upright and inside the flow grid (freed body coordinates).
   const double pitch = s_.q[bird_.body_coord[fb::kBodyPitch]],
                roll = s_.q[bird_.body_coord[fb::kBodyRoll]];
+  r_.pitch = pitch;
+  bird_cg(d_lines_, r_.x_cg, r_.v_cg);
   if (!(std::abs(pitch) < kPi / 2 && std::abs(roll) < kPi / 2)) {
     r_.status = Status::tumbled;
     r_.status_detail = "body attitude (|pitch| or |roll| >= 90 deg) at step " + std::to_string(n_);
@@ -236,11 +293,21 @@ void CoupledBird::load_the_feathers() {
   const Vec3 v_body = mb::point_velocity(d_lines_, b, com);
   r_.drag_body = geo::body_drag(drag_, o_.rho, Vec3(-o_.U0, 0, 0) - v_body);
   loads_.add(b, com, r_.drag_body);
+  for (int i = 0; i < 6; ++i)  // the body dampers (set_body_damping)
+    if (body_damping_[i] > 0) {
+      const int c = bird_.body_coord[i], fr = m.coords[c].frame;
+      const Vec3 g = -body_damping_[i] * s_.qd[c] * d_lines_.axis_I[fr];
+      if (mb::is_rotation(m.coords[c].type))
+        loads_.add(fr, Vec3::Zero(), Vec3::Zero(), g);
+      else
+        loads_.add(fr, Vec3::Zero(), g);
+    }
   const Vec3 c = cog();
   for (int f = 0; f < int(m.frames.size()); ++f)
     if (f != b && m.frames[f].mass > 0)
       r_.moment_weight_cog += (d_lines_.c_I[f] - c).cross(m.frames[f].mass * m.gravity_I);
   integ_.evaluate(m, motion_, loads_, s_, d_);
+  r_.power_dampers = fb::feather_dissipation(bird_, d_.rate);
   const auto Pj = fb::joint_power(bird_, s_.q, s_.qd, d_.tau);
   for (int side = 0; side < 2; ++side) {
     r_.power_wing[side] = 0;

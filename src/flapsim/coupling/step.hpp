@@ -110,6 +110,18 @@ struct StageTimes {
 
 enum class Status { ok, left_domain, tumbled };
 
+/// How the body's six coordinates (bird::BodyCoord order: x, y, z in m, yaw, pitch, roll in rad,
+/// frame D) move from a given time on (CoupledBird::set_body_motion):
+///   Locked      held at the value it has then (rate 0);
+///   Prescribed  q = q_then + rate (t - t_then): a straight flight at `rate` (m/s or rad/s);
+///   Free        flies (forward dynamics from its current value and rate).
+struct BodyMotion {
+  std::array<multibody::Role, 6> role{multibody::Role::Locked, multibody::Role::Locked,
+                                      multibody::Role::Locked, multibody::Role::Locked,
+                                      multibody::Role::Locked, multibody::Role::Locked};
+  std::array<double, 6> rate{};  ///< m/s or rad/s, Prescribed only
+};
+
 /// What one step measured (at t_n, the time of the line solve).
 struct StepReport {
   double t = 0;                      ///< s
@@ -124,7 +136,12 @@ struct StepReport {
   std::array<std::array<double, bird::kWingJoints>, 2> tau{};  ///< N m, [side][joint]
   std::array<double, 2> power_wing{};  ///< W, sum tau qd of the 6 joints (+twist work)
   double power = 0;                    ///< W, both wings
-  double power_aero = 0;  ///< W, -sum F_k . v_k over the line points (work done on the air)
+  double power_aero = 0;     ///< W, -sum F_k . v_k over the line points (work done on the air)
+  double power_dampers = 0;  ///< W, dissipated by the feather dampers (bird::feather_dissipation)
+  /// The whole bird's centre of gravity (m, frame D) and its velocity (m/s, frame D), and the
+  /// body's pitch (rad, nose up > 0) at t_n: the state of the longitudinal flight.
+  Vec3 x_cg = Vec3::Zero(), v_cg = Vec3::Zero();
+  double pitch = 0;
   int newton_iterations = 0;
   double newton_residual = 0;  ///< final max|Gamma_KJ - Gamma| / max|Gamma_KJ|
   bool converged = true;
@@ -155,6 +172,21 @@ class CoupledBird {
   void set_gait_target(double t_s, const bird::GaitParams& p) { gait_.set_target(t_s, p); }
   const bird::Gait& gait() const { return gait_; }
 
+  /// From the current time on, the body's coordinates move as m says (the longitudinal ones
+  /// freed after the fixed-body periods of a trim, a straight flight imposed for a while). The
+  /// multibody model is rebuilt with the new roles (the state, the wake and the lines carry
+  /// over); a coordinate switched from Prescribed to Free starts with its prescribed rate, one
+  /// switched to Locked stops where it is. Throws InputError for a role other than Locked,
+  /// Prescribed or Free.
+  void set_body_motion(const BodyMotion& m);
+  const BodyMotion& body_motion() const { return body_; }
+  /// Dampers on the body coordinates (N s/m for x, y, z; N m s/rad for the angles; 0: none):
+  /// a load -C_i q̇_i along each coordinate's axis, applied with the step's loads. A soft
+  /// release: a freed body starts with the rates of the held one, not those of its periodic
+  /// motion, and the difference (a drift of the mean pitch and speed) is damped out while C is
+  /// faded to zero.
+  void set_body_damping(const std::array<double, 6>& C) { body_damping_ = C; }
+
   const StepReport& report() const { return r_; }  ///< of the last step
   const CouplingOptions& options() const { return o_; }
   const bird::Bird& bird() const { return bird_; }
@@ -170,21 +202,28 @@ class CoupledBird {
   const std::array<int, 3>& grid_shift_cells() const { return shift_; }
   long steps() const { return n_; }
   Vec3 cog() const;  ///< m, body centre of gravity at the last line solve
+  /// The whole bird's centre of gravity (m) and its velocity (m/s), frame D, of kinematics d.
+  void bird_cg(const multibody::Data& d, Vec3& x, Vec3& v) const;
 
  private:
   // The stages of step(), in order (see the top of this file).
-  bool pose_at_t_n();        ///< 1-2; false (status set) if the bird tumbled or left the grid
-  void extract_lines();      ///< 3-4
-  void sample_flow();        ///< 5
-  void solve_circulation();  ///< 6
-  void load_the_feathers();  ///< 7
-  void advance_multibody();  ///< 8
-  void advance_flow();       ///< 9
+  bool pose_at_t_n();  ///< 1-2; false (status set) if the bird tumbled or left the grid
+  void body_prescribed(double t, VecX& q, VecX& qd, VecX& qdd) const;  ///< BodyMotion
+  void extract_lines();                                                ///< 3-4
+  void sample_flow();                                                  ///< 5
+  void solve_circulation();                                            ///< 6
+  void load_the_feathers();                                            ///< 7
+  void advance_multibody();                                            ///< 8
+  void advance_flow();                                                 ///< 9
 
   CouplingOptions o_;
   bird::Bird bird_;
   bird::Gait gait_;
-  multibody::PrescribedMotion motion_;
+  multibody::PrescribedMotion motion_;  ///< the gait and the Prescribed body coordinates
+  BodyMotion body_;
+  std::array<double, 6> body_q0_{};       ///< m or rad: Prescribed body coordinates at body_t0_
+  double body_t0_ = 0;                    ///< s
+  std::array<double, 6> body_damping_{};  ///< set_body_damping
   multibody::State s_;
   multibody::Integrator integ_;
   multibody::Data d_, d_lines_;

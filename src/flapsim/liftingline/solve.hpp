@@ -24,7 +24,8 @@
 //      equation (bracketed scan + bisection, the other points held) and Newton restarts from
 //      there (at most `max_fallbacks` times per step). Then the forces per unit
 //      span  f = rho V x (Gamma e_line) + 1/2 rho |V_perp|^2 c C_D V_perp/|V_perp|  and moment
-//      m = 1/2 rho |V_perp|^2 c^2 C_M e_line, times the trapezoid weight of the point;
+//      m = 1/2 rho |V_perp|^2 c^2 C_M e_line (LineParams::section_moment), times the trapezoid
+//      weight of the point;
 //   4. shed_particles() (add them to the flow) and bound_particles() (the flow's bound
 //      vorticity, to be spread with smoothing ~ delta), then end_step().
 // Vorticity bookkeeping: bound(now) + shed(all steps) integrates to zero exactly when the fluid
@@ -65,6 +66,11 @@ struct LineParams {
   /// polar/separation.hpp, whose attachment f per point is carried from step to step (at the
   /// same arc fraction, like the circulation's first guess) and enters C_L frozen over a step.
   polar::SeparationLag separation_lag;
+  /// The section's own pitching moment about the quarter chord (the polar's C_M) in the point
+  /// moments (default). false: forces only, as the paper's force transfer (section 2.3: each
+  /// feather gets sum dF and sum dx x dF) has; a cambered airfoil's nose-down C_M then no longer
+  /// enters the bird's balance.
+  bool section_moment = true;
 };
 
 struct PointResult {

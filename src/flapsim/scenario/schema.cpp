@@ -11,6 +11,17 @@ Schema& Schema::add(Key k) {
   return *this;
 }
 
+Schema& Schema::set_default(const std::string& path, Value def) {
+  for (Key& e : keys_)
+    if (e.path == path) {
+      if (!e.def || e.def->index() != def.index())
+        throw std::logic_error("schema: set_default of another type: " + path);
+      e.def = std::move(def);
+      return *this;
+    }
+  throw std::logic_error("schema: set_default of an undeclared key: " + path);
+}
+
 Schema& Schema::real(const std::string& path, std::optional<double> def, Range r,
                      const std::string& unit, const std::string& doc) {
   Key k{path, Type::Double, std::nullopt, r.min, r.max, r.min_exclusive, {}, -1, unit, doc};

@@ -64,6 +64,10 @@ class Schema {
   /// Adds a fully specified key (throws std::logic_error if the path is already declared).
   Schema& add_key(Key k) { return add(std::move(k)); }
 
+  /// A kind's own default for a key declared by a shared group (throws std::logic_error if the
+  /// path is not declared or the value's type is not the key's).
+  Schema& set_default(const std::string& path, Value def);
+
   const std::vector<Key>& keys() const { return keys_; }
   const Key* find(const std::string& path) const;
 

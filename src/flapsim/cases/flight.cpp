@@ -1,0 +1,263 @@
+#include "flapsim/cases/flight.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "flapsim/control/trim_controller.hpp"
+#include "flapsim/core/error.hpp"
+#include "flapsim/io/output.hpp"
+
+namespace flapsim::cases {
+
+namespace cp = flapsim::coupling;
+namespace fc = flapsim::control;
+namespace mb = flapsim::multibody;
+using scenario::Params;
+using scenario::Schema;
+
+namespace {
+
+// S of the default bird around its minimum-power fixed-body equilibrium (h = 5 cm, gait
+// (3.03, 4, 24.47, 29.92) deg, 4th period; ibis-identify's S.csv there): rows F_Z, F_X, M_Y
+// (N/deg, N/deg, N m/deg), columns q0_sY, A_sY, A_sX, q0_sZ.
+const std::vector<double> kFlightS_per_deg = {-1.0964,  0.15924,   0.016403, 0.15367,    //
+                                              -0.14383, -0.017901, 0.10331,  -0.032027,  //
+                                              0.069699, -0.029082, 0.039852, -0.081928};
+
+/// The bird's moment of inertia (kg m^2) about the Y axis through its CG, kinematics d.
+double pitch_inertia(const cp::CoupledBird& b, const mb::Data& d) {
+  const mb::Model& m = b.bird().model;
+  Vec3 x, v;
+  b.bird_cg(d, x, v);
+  double I = 0;
+  for (int f = 0; f < int(m.frames.size()); ++f) {
+    const double mf = m.frames[f].mass;
+    if (mf <= 0) continue;
+    const Vec3 r = d.c_I[f] - x;
+    I += d.Ic_I[f](1, 1) + mf * (r.x() * r.x() + r.z() * r.z());
+  }
+  return I;
+}
+
+std::vector<std::string> flight_columns() {
+  return {"period",        "t_end_s",       "free",   "q0_sY_deg", "A_sY_deg",  "A_sX_deg",
+          "q0_sZ_deg",     "FZ_N",          "FX_N",   "MY_Nm",     "FX_body_N", "P_W",
+          "P_aero_W",      "P_dampers_W",   "vX_m_s", "vZ_m_s",    "theta_deg", "ref_vX_m_s",
+          "ref_vZ_m_s",    "ref_theta_deg", "dFZ_N",  "dFX_N",     "dMY_Nm",    "vZ_abs_max_m_s",
+          "pitch_min_deg", "pitch_max_deg"};
+}
+
+}  // namespace
+
+void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_periods) {
+  controlled_bird_keys(s, gait_deg);
+  wake_keys(s);
+  // Several periods of wake behind the bird: figure 13's tip-vortex rise over a low-lift phase
+  // shows a period or more behind the wings.
+  s.set_default("wake.periods", 2.0);
+  s.integer("output.field_phases", 4, {0, 1000},
+            "wake fields and the bird's VTK at t/T = k / field_phases of the last period "
+            "(figure 11; 0: none)");
+  s.integer("output.snapshots", 8, {1, 1000}, "wing snapshots over the last period");
+  s.reals("control.S", kFlightS_per_deg, 12, {}, "N/deg, N*m/deg",
+          "sensitivity matrix of the loops' allocation (eq. 8, 11), rows F_Z, F_X, M_Y, columns "
+          "q0_sY, A_sY, A_sX, q0_sZ (ibis-identify's S.csv around the start gait)");
+  s.real("control.a_translation", 0.8, Schema::positive(), "1/s",
+         "double pole of the v_X and v_Z loops (eq. 15; the paper's 1/(5T))");
+  s.real("control.a_pitch", 1.3, Schema::positive(), "1/s",
+         "triple pole of the pitch loop (eq. 16; the paper's 1/(3T))");
+  s.real("control.theta_ref", 0.0, {-45, 45}, "deg", "pitch reference (nose up > 0)");
+  s.integer("control.hold_periods", hold_periods, {1, 1000},
+            "periods with the body held before X, Z and pitch are freed (the wake develops)");
+  s.boolean("control.hold_trim", true,
+            "correct the gait during the hold with the fixed-body trim controller (zero mean "
+            "force at the release; ibis-equilibrium's method)");
+  s.real("control.hold_max_step", 2.0, Schema::positive(), "deg",
+         "largest change of one gait parameter per correction during the hold");
+  s.integer("control.release_periods", 4, {0, 1000},
+            "soft release: dampers on X, Z and pitch faded to zero over these periods (0: none)");
+  s.real("control.release_tau", 0.05, Schema::positive(), "s",
+         "soft release: the dampers' time constant at the release (m/C, I_Y/C)");
+}
+
+cp::RunSpec flight_run_spec(const Params& p, const std::string& label, int periods) {
+  cp::RunSpec s = controlled_run_spec(p, label);
+  s.periods = periods;
+  s.model.follow_body = true;  // the grid re-centred on the bird (whole cells)
+  s.diagnostics = diagnostics_from(p);
+  s.output.full = true;
+  s.output.field_phases = static_cast<int>(p.integer("output.field_phases"));
+  s.output.snapshots = static_cast<int>(p.integer("output.snapshots"));
+  s.output.vtk_every = 0;  // the bird's VTK at the field phases only
+  s.output.field_every = 0;
+  return s;
+}
+
+FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& plan,
+                 scenario::RunContext& ctx) {
+  FlightResult out;
+  cp::CoupledRun run(spec, ctx.out, ctx.progress);
+  cp::CoupledBird& bird = run.bird();
+  bird.set_body_motion(plan.hold);
+  const double T = run.period(), f = spec.model.gait.f;
+  MatX S(3, 4);
+  for (int i = 0; i < 12; ++i) S(i / 4, i % 4) = p.reals("control.S")[i] * kRadToDeg;
+  VecX q = gait_vector(spec.model.gait);
+  io::CsvWriter& csv = ctx.out.timeseries(flight_columns(), "flight");
+  std::unique_ptr<fc::TrimController> trim;
+  std::unique_ptr<fc::LongitudinalController> ctl;
+  // The soft release: damping constants of X and Z (N s/m; x), of the pitch (N m s/rad; z).
+  Vec3 release_C = Vec3::Zero();
+  double t_release = 0;
+  const int n_release = static_cast<int>(p.integer("control.release_periods"));
+  for (int k = 1; k <= plan.periods; ++k) {
+    FlightPeriod fp;
+    fp.period = k;
+    fp.free = k > plan.hold_periods;
+    fp.q = q;
+    double vz_max = 0, th_min = 1e300, th_max = -1e300;
+    bool ok = true;
+    do {
+      if (release_C.x() > 0) {  // the soft release, faded linearly in time
+        const double w = std::max(0.0, 1.0 - (bird.state().t - t_release) / (n_release * T));
+        bird.set_body_damping({w * release_C.x(), 0, w * release_C.x(), 0, w * release_C.z(), 0});
+      }
+      if (!run.step()) {
+        ok = false;
+        break;
+      }
+      const cp::StepReport& r = bird.report();
+      vz_max = std::max(vz_max, std::abs(r.v_cg.z()));
+      th_min = std::min(th_min, r.pitch), th_max = std::max(th_max, r.pitch);
+    } while (run.steps_done() % run.steps_per_period() != 0);
+    if (!ok) break;
+    fp.t_end = k * T;
+    fp.vZ_abs_max = vz_max, fp.pitch_min = th_min, fp.pitch_max = th_max;
+    fp.mean = run.last_mean();
+    fp.ref = plan.reference(fp.t_end);
+    if (k == 1) out.ref = reference_of(run.result(), p);
+    if (!fp.free) {
+      // The hold: fixed-body Newton corrections of the gait towards zero mean force (the blend
+      // of a correction overlaps the next period: no Broyden update from such periods).
+      if (plan.hold_trim && k >= 2) {
+        if (!trim) {
+          fc::TrimControllerOptions o;
+          o.tolerance = VecX(3);
+          o.tolerance << 0.01 * out.ref.weight, 0.01 * out.ref.weight, 0.01;
+          o.max_step_rad = p.real("control.hold_max_step") * kDegToRad;
+          o.broyden = false;
+          trim = std::make_unique<fc::TrimController>(S, 1, force_target(out.ref), o);
+        }
+        const VecX F = force_vector(fp.mean);
+        if (!trim->converged(F)) {
+          q = trim->correct(q, F);
+          run.set_gait_target(gait_params(q, f));
+        }
+      }
+      if (k == plan.hold_periods) {  // the release: X, Z and pitch fly from here on
+        out.release_period = k;
+        out.inertia_Y = pitch_inertia(bird, bird.data_at_lines());
+        out.model =
+            fc::longitudinal_model(S, q, run.result().mass, out.inertia_Y,
+                                   p.real("control.a_translation"), p.real("control.a_pitch"));
+        ctl = std::make_unique<fc::LongitudinalController>(out.model);
+        cp::BodyMotion m = plan.hold;
+        for (int c : {bird::kBodyX, bird::kBodyZ, bird::kBodyPitch})
+          m.role[c] = multibody::Role::Free;
+        bird.set_body_motion(m);
+        t_release = bird.state().t;
+        const double tau = p.real("control.release_tau");
+        if (n_release > 0) release_C = Vec3(run.result().mass / tau, 0, out.inertia_Y / tau);
+      }
+    } else {
+      // Figure 10's loop on the last period's means (eq. 7), allocated by eq. 11.
+      const control::LongitudinalState measured{fp.mean.vZ, fp.mean.vX, fp.mean.theta};
+      q = ctl->update(fp.ref, measured, T);
+      fp.dF = ctl->force_demand();
+      run.set_gait_target(gait_params(q, f));
+    }
+    const cp::PeriodMean& m = fp.mean;
+    const VecX F = force_vector(m);
+    csv.row({double(k),
+             fp.t_end,
+             fp.free ? 1.0 : 0.0,
+             fp.q[0] * kRadToDeg,
+             fp.q[1] * kRadToDeg,
+             fp.q[2] * kRadToDeg,
+             fp.q[3] * kRadToDeg,
+             F[0],
+             F[1],
+             F[2],
+             m.FX_body,
+             m.P,
+             m.P_aero,
+             m.P_dampers,
+             m.vX,
+             m.vZ,
+             m.theta * kRadToDeg,
+             fp.ref.v_x,
+             fp.ref.v_z,
+             fp.ref.theta * kRadToDeg,
+             fp.dF[0],
+             fp.dF[1],
+             fp.dF[2],
+             vz_max,
+             th_min * kRadToDeg,
+             th_max * kRadToDeg});
+    out.periods.push_back(fp);
+  }
+  out.grid_shift_cells = bird.grid_shift_cells();
+  out.run = run.finish();
+  return out;
+}
+
+cp::PeriodMean mean_of_last(const FlightResult& f, int n, int last) {
+  cp::PeriodMean s;
+  int c = 0;
+  const int end = last > 0 ? std::min<int>(last, int(f.periods.size())) : int(f.periods.size());
+  for (int k = end - 1; k >= 0 && c < n && f.periods[k].free; --k, ++c) {
+    const cp::PeriodMean& m = f.periods[k].mean;
+    s.FX += m.FX, s.FZ += m.FZ, s.MY += m.MY, s.P += m.P, s.MY_weight += m.MY_weight;
+    s.P_aero += m.P_aero, s.P_dampers += m.P_dampers, s.FX_body += m.FX_body;
+    s.vX += m.vX, s.vZ += m.vZ, s.theta += m.theta;
+  }
+  if (c == 0) return s;
+  for (double* x : {&s.FX, &s.FZ, &s.MY, &s.P, &s.MY_weight, &s.P_aero, &s.P_dampers, &s.FX_body,
+                    &s.vX, &s.vZ, &s.theta})
+    *x /= c;
+  return s;
+}
+
+void report_flight(const FlightResult& f, scenario::RunContext& ctx) {
+  auto& H = ctx.result.headline;
+  const fc::LongitudinalModel& m = f.model;
+  H["weight_N"] = f.ref.weight;
+  H["body_drag_N"] = f.ref.body_drag;
+  H["mass_kg"] = f.run.mass;
+  H["inertia_Y_kg_m2"] = f.inertia_Y;
+  H["release_period"] = f.release_period;
+  H["periods"] = f.periods.size();
+  H["status"] = f.run.status == cp::Status::ok ? "ok" : f.run.status_detail;
+  H["gains"] = {{"vz", {{"kp", m.z.kp}, {"ki", m.z.ki}}},
+                {"vx", {{"kp", m.x.kp}, {"ki", m.x.ki}}},
+                {"theta", {{"kp", m.theta.kp}, {"ki", m.theta.ki}, {"kd", m.theta.kd}}}};
+  if (m.q_eq.size() == 4)
+    H["q_eq_deg"] = {m.q_eq[0] * kRadToDeg, m.q_eq[1] * kRadToDeg, m.q_eq[2] * kRadToDeg,
+                     m.q_eq[3] * kRadToDeg};
+  H["wall_s"] = f.run.wall_s;
+  H["wall_per_period_s"] = f.run.wall_s / std::max<std::size_t>(1, f.periods.size());
+  H["grid_shift_cells"] = f.grid_shift_cells;
+  auto& R = ctx.result;
+  R.add_row("bird mass, pitch inertia", fmt("%.4g kg, %.4g kg m^2", f.run.mass, f.inertia_Y),
+            "inertia about the CG at the release");
+  R.add_row("gains v_X, v_Z (k_P, k_I)", fmt("%.4g N s/m, %.4g N/m", m.x.kp, m.x.ki), "eq. 15");
+  R.add_row(
+      "gains theta (k_P, k_I, k_D)",
+      fmt("%.4g N m/rad, %.4g N m/(rad s), %.4g N m s/rad", m.theta.kp, m.theta.ki, m.theta.kd),
+      "eq. 16");
+  R.check("circulation solves converged", f.run.health.unconverged_steps == 0,
+          std::to_string(f.run.health.unconverged_steps) + " unconverged steps");
+}
+
+}  // namespace flapsim::cases
