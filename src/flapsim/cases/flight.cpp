@@ -21,9 +21,9 @@ namespace {
 // S of the default bird around its minimum-power fixed-body equilibrium (h = 5 cm, gait
 // (3.03, 4, 24.47, 29.92) deg, 4th period; ibis-identify's S.csv there): rows F_Z, F_X, M_Y
 // (N/deg, N/deg, N m/deg), columns q0_sY, A_sY, A_sX, q0_sZ.
-const std::vector<double> kFlightS_per_deg = {-1.0964,  0.15924,   0.016403, 0.15367,    //
-                                              -0.14383, -0.017901, 0.10331,  -0.032027,  //
-                                              0.069699, -0.029082, 0.039852, -0.081928};
+const std::vector<double> kFlightS_per_deg = {-1.65995,   -0.0027533, -0.0647048, 0.221011,     //
+                                              -0.0897685, -0.0658081, 0.0783072,  -0.00742249,  //
+                                              0.0528671,  -0.02476,   0.0348087,  -0.0552843};
 
 /// The bird's moment of inertia (kg m^2) about the Y axis through its CG, kinematics d.
 double pitch_inertia(const cp::CoupledBird& b, const mb::Data& d) {
@@ -75,6 +75,12 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
             "force at the release; ibis-equilibrium's method)");
   s.real("control.hold_max_step", 2.0, Schema::positive(), "deg",
          "largest change of one gait parameter per correction during the hold");
+  s.string("control.free", std::string("x-z-pitch"), {"x-z-pitch", "x-z", "pitch"},
+           "body coordinates freed at the release (the others stay locked; the paper frees "
+           "X, Z and pitch)");
+  s.boolean("control.loops", true,
+            "close the loops after the release (false: the gait stays that of the release, "
+            "the open-loop response)");
   s.integer("control.release_periods", 4, {0, 1000},
             "soft release: dampers on X, Z and pitch faded to zero over these periods (0: none)");
   s.real("control.release_tau", 0.05, Schema::positive(), "s",
@@ -104,7 +110,7 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   MatX S(3, 4);
   for (int i = 0; i < 12; ++i) S(i / 4, i % 4) = p.reals("control.S")[i] * kRadToDeg;
   VecX q = gait_vector(spec.model.gait);
-  io::CsvWriter& csv = ctx.out.timeseries(flight_columns(), "flight");
+  io::CsvWriter& csv = ctx.out.timeseries(flight_columns(), plan.series);
   std::unique_ptr<fc::TrimController> trim;
   std::unique_ptr<fc::LongitudinalController> ctl;
   // The soft release: damping constants of X and Z (N s/m; x), of the pitch (N m s/rad; z).
@@ -163,8 +169,9 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
                                    p.real("control.a_translation"), p.real("control.a_pitch"));
         ctl = std::make_unique<fc::LongitudinalController>(out.model);
         cp::BodyMotion m = plan.hold;
-        for (int c : {bird::kBodyX, bird::kBodyZ, bird::kBodyPitch})
-          m.role[c] = multibody::Role::Free;
+        const std::string& which = p.string("control.free");
+        if (which != "pitch") m.role[bird::kBodyX] = m.role[bird::kBodyZ] = multibody::Role::Free;
+        if (which != "x-z") m.role[bird::kBodyPitch] = multibody::Role::Free;
         bird.set_body_motion(m);
         t_release = bird.state().t;
         const double tau = p.real("control.release_tau");
@@ -173,9 +180,11 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
     } else {
       // Figure 10's loop on the last period's means (eq. 7), allocated by eq. 11.
       const control::LongitudinalState measured{fp.mean.vZ, fp.mean.vX, fp.mean.theta};
-      q = ctl->update(fp.ref, measured, T);
-      fp.dF = ctl->force_demand();
-      run.set_gait_target(gait_params(q, f));
+      if (p.boolean("control.loops")) {
+        q = ctl->update(fp.ref, measured, T);
+        fp.dF = ctl->force_demand();
+        run.set_gait_target(gait_params(q, f));
+      }
     }
     const cp::PeriodMean& m = fp.mean;
     const VecX F = force_vector(m);

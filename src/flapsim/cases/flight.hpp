@@ -38,6 +38,7 @@ struct FlightPlan {
   int periods = 0;  ///< all periods of the run, hold included
   /// The references of the loops at time t (s): v_Z, v_X (m/s, frame D) and theta (rad).
   std::function<control::LongitudinalState(double t_s)> reference;
+  std::string series = "flight";  ///< name of the per-period CSV
 };
 
 /// One flapping period of a flight (the row of flight.csv).

@@ -294,8 +294,8 @@ StepReport solve_step(std::vector<Line>& lines, const std::vector<std::vector<Ve
       const double q = 0.5 * p.rho * s.vperp * s.vperp;
       const Vec3 f = p.rho * P.v_rel.cross(P.gamma * pt.e_line) + q * pt.chord * P.cd * s.e_perp;
       P.force = w[k] * f;
-      P.moment = p.section_moment ? Vec3(w[k] * q * pt.chord * pt.chord * P.cm * pt.e_line)
-                                  : Vec3::Zero();
+      P.moment =
+          p.section_moment ? Vec3(w[k] * q * pt.chord * pt.chord * P.cm * pt.e_line) : Vec3::Zero();
       R.force += P.force;
       R.moment += (pt.x - L.moment_point).cross(P.force) + P.moment;
       gsum += P.gamma * w[k];
