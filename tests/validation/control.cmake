@@ -32,7 +32,8 @@ set(_check "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_flight.py")
 set(_flight "--set control.hold_periods=2 --set wake.periods=1 --set output.field_phases=2")
 add_test(NAME control.ibis-trim.coarse
   COMMAND sh -c "$<TARGET_FILE:flapsim> run scenarios/ibis_trim.toml ${_coarse} ${_flight} \
-    --set trim.free_periods=1 --out ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse > /dev/null \
+    --set trim.free_periods=1 --set control.free=x-z-pitch \
+    --out ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse > /dev/null \
     && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse ibis-trim 2 1 x-z-pitch"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME control.ibis-speed-step.coarse

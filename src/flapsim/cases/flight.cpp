@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "flapsim/control/period_average.hpp"
 #include "flapsim/control/trim_controller.hpp"
 #include "flapsim/core/error.hpp"
 #include "flapsim/io/output.hpp"
@@ -75,9 +76,14 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
             "force at the release; ibis-equilibrium's method)");
   s.real("control.hold_max_step", 2.0, Schema::positive(), "deg",
          "largest change of one gait parameter per correction during the hold");
-  s.string("control.free", std::string("x-z-pitch"), {"x-z-pitch", "x-z", "pitch"},
-           "body coordinates freed at the release (the others stay locked; the paper frees "
-           "X, Z and pitch)");
+  s.string("control.update", std::string("period"), {"period", "step"},
+           "when the loops act: after each period on its means (period), or after every flow "
+           "step on the running mean over the last period, eq. 7 at every t (step; each new "
+           "gait target then blends in over gait.blend_time, C²)");
+  s.string("control.free", std::string("x-z"), {"x-z-pitch", "x-z", "pitch"},
+           "body coordinates freed at the release, the others stay locked (x-z-pitch: the "
+           "paper's; its freed pitch diverges faster than the period-mean loops act, "
+           "docs/control.md \"Pitch\")");
   s.boolean("control.loops", true,
             "close the loops after the release (false: the gait stays that of the release, "
             "the open-loop response)");
@@ -106,7 +112,7 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   cp::CoupledRun run(spec, ctx.out, ctx.progress);
   cp::CoupledBird& bird = run.bird();
   bird.set_body_motion(plan.hold);
-  const double T = run.period(), f = spec.model.gait.f;
+  const double T = run.period(), f = spec.model.gait.f, dt = bird.options().dt;  // s, Hz, s
   MatX S(3, 4);
   for (int i = 0; i < 12; ++i) S(i / 4, i % 4) = p.reals("control.S")[i] * kRadToDeg;
   VecX q = gait_vector(spec.model.gait);
@@ -117,6 +123,10 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   Vec3 release_C = Vec3::Zero();
   double t_release = 0;
   const int n_release = static_cast<int>(p.integer("control.release_periods"));
+  // Every-step loops: the running mean of eq. 7 of (v_Z, v_X, theta), held over each step.
+  const bool every_step = p.string("control.update") == "step" && p.boolean("control.loops");
+  fc::PeriodAverage running(T);
+  VecX state(3);
   for (int k = 1; k <= plan.periods; ++k) {
     FlightPeriod fp;
     fp.period = k;
@@ -134,6 +144,14 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
         break;
       }
       const cp::StepReport& r = bird.report();
+      state << r.v_cg.z(), r.v_cg.x(), r.pitch;
+      running.push_held(r.t, r.t + dt, state);
+      if (every_step && ctl) {
+        const VecX m = running.mean();
+        const double t1 = r.t + dt;
+        q = ctl->update(plan.reference(t1), {m[0], m[1], m[2]}, dt);
+        run.set_gait_target(gait_params(q, f));
+      }
       vz_max = std::max(vz_max, std::abs(r.v_cg.z()));
       th_min = std::min(th_min, r.pitch), th_max = std::max(th_max, r.pitch);
     } while (run.steps_done() % run.steps_per_period() != 0);
@@ -180,7 +198,9 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
     } else {
       // Figure 10's loop on the last period's means (eq. 7), allocated by eq. 11.
       const control::LongitudinalState measured{fp.mean.vZ, fp.mean.vX, fp.mean.theta};
-      if (p.boolean("control.loops")) {
+      if (every_step) {
+        fp.dF = ctl->force_demand();
+      } else if (p.boolean("control.loops")) {
         q = ctl->update(fp.ref, measured, T);
         fp.dF = ctl->force_demand();
         run.set_gait_target(gait_params(q, f));

@@ -117,9 +117,12 @@ void run_ibis_trim(const Params& p, scenario::RunContext& ctx) {
             fmt("X x Z peak to peak; mean chord %.3g cm", f.run.cbar * 100));
   R.check("|mean v_X|, |mean v_Z| over the last periods", vx <= tol_v && vz <= tol_v,
           fmt("max %.3g, %.3g m/s (<= %.3g)", vx, vz, tol_v));
-  R.check("pitch steady", drift <= p.real("tolerance.pitch_drift"),
-          fmt("mean pitch moved %.3g deg over %g periods (<= %.3g)", drift, nchk,
-              p.real("tolerance.pitch_drift")));
+  if (p.string("control.free") == "x-z")
+    R.add_row("pitch", "held", "control.free = x-z: the pitch is locked, not trimmed");
+  else
+    R.check("pitch steady", drift <= p.real("tolerance.pitch_drift"),
+            fmt("mean pitch moved %.3g deg over %g periods (<= %.3g)", drift, nchk,
+                p.real("tolerance.pitch_drift")));
   R.check("lift = weight", std::abs(m.FZ + W) <= p.real("tolerance.lift") * W,
           fmt("F_Z %.4g N, W %.4g N (within %.3g %%)", m.FZ, W, 100 * p.real("tolerance.lift")));
   R.check("line thrust = body drag", std::abs(m.FX + m.FX_body) <= p.real("tolerance.thrust"),
