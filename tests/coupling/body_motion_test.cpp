@@ -87,6 +87,14 @@ TEST(BodyMotion, DamperLoadOpposesTheRate) {
   // Same flow and motion: the loads differ by the damper alone, -C v along X (N).
   EXPECT_NEAR(F1.x() - F0.x(), -5.0 * 2.0, 1e-9);
   EXPECT_NEAR(F1.z() - F0.z(), 0.0, 1e-9);
+  // Relative to a reference rate: -C (v - rate).
+  CoupledBird e(test::tiny_options());
+  e.set_body_motion(m);
+  e.set_body_damping({5.0, 0, 0, 0, 0, 0}, {1.5, 0, 0, 0, 0, 0});
+  e.step();
+  Vec3 F2, M2;
+  total_load(e.loads(), e.data_at_lines(), Vec3::Zero(), F2, M2);
+  EXPECT_NEAR(F2.x() - F0.x(), -5.0 * (2.0 - 1.5), 1e-9);
 }
 
 }  // namespace

@@ -42,6 +42,12 @@ def check_flight_csv(path, hold, free, freed, v_start=None):
         if v_start is not None and x["period"] > 1 and abs(x["vX_m_s"] - v_start) > 0.01:
             fail("%s: period %d held at v_X = %g, prescribed %g"
                  % (path, x["period"], x["vX_m_s"], v_start))
+    # The release keeps the speed: the first free period's mean v_X stays near v_start (the
+    # loops and the soft release act on departures from it; 0.1 m/s is ten times the change
+    # the loops make in one period at the coarse grid).
+    if v_start is not None and abs(flown[0]["vX_m_s"] - v_start) > 0.1:
+        fail("%s: the first free period flew at v_X = %g, released at %g"
+             % (path, flown[0]["vX_m_s"], v_start))
     # Free: the body moves as freed, and the loops change the gait after the first free period.
     pitched = any(x["pitch_max_deg"] != x["pitch_min_deg"] for x in flown)
     if pitched != ("pitch" in freed):

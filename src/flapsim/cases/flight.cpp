@@ -122,6 +122,7 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   // The soft release: damping constants of X and Z (N s/m; x), of the pitch (N m s/rad; z).
   Vec3 release_C = Vec3::Zero();
   double t_release = 0;
+  std::array<double, 6> release_rate{};  // the body's rates at the release (m/s, rad/s)
   const int n_release = static_cast<int>(p.integer("control.release_periods"));
   // Every-step loops: the running mean of eq. 7 of (v_Z, v_X, theta), held over each step.
   const bool every_step = p.string("control.update") == "step" && p.boolean("control.loops");
@@ -137,7 +138,8 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
     do {
       if (release_C.x() > 0) {  // the soft release, faded linearly in time
         const double w = std::max(0.0, 1.0 - (bird.state().t - t_release) / (n_release * T));
-        bird.set_body_damping({w * release_C.x(), 0, w * release_C.x(), 0, w * release_C.z(), 0});
+        bird.set_body_damping({w * release_C.x(), 0, w * release_C.x(), 0, w * release_C.z(), 0},
+                              release_rate);
       }
       if (!run.step()) {
         ok = false;
@@ -192,6 +194,7 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
         if (which != "x-z") m.role[bird::kBodyPitch] = multibody::Role::Free;
         bird.set_body_motion(m);
         t_release = bird.state().t;
+        for (int c = 0; c < 6; ++c) release_rate[c] = bird.state().qd[bird.bird().body_coord[c]];
         const double tau = p.real("control.release_tau");
         if (n_release > 0) release_C = Vec3(run.result().mass / tau, 0, out.inertia_Y / tau);
       }

@@ -296,7 +296,7 @@ void CoupledBird::load_the_feathers() {
   for (int i = 0; i < 6; ++i)  // the body dampers (set_body_damping)
     if (body_damping_[i] > 0) {
       const int c = bird_.body_coord[i], fr = m.coords[c].frame;
-      const Vec3 g = -body_damping_[i] * s_.qd[c] * d_lines_.axis_I[fr];
+      const Vec3 g = -body_damping_[i] * (s_.qd[c] - body_damping_rate_[i]) * d_lines_.axis_I[fr];
       if (mb::is_rotation(m.coords[c].type))
         loads_.add(fr, Vec3::Zero(), Vec3::Zero(), g);
       else

@@ -181,11 +181,14 @@ class CoupledBird {
   void set_body_motion(const BodyMotion& m);
   const BodyMotion& body_motion() const { return body_; }
   /// Dampers on the body coordinates (N s/m for x, y, z; N m s/rad for the angles; 0: none):
-  /// a load -C_i q̇_i along each coordinate's axis, applied with the step's loads. A soft
-  /// release: a freed body starts with the rates of the held one, not those of its periodic
-  /// motion, and the difference (a drift of the mean pitch and speed) is damped out while C is
-  /// faded to zero.
-  void set_body_damping(const std::array<double, 6>& C) { body_damping_ = C; }
+  /// a load -C_i (q̇_i - rate_i) along each coordinate's axis (rate: m/s or rad/s), applied with
+  /// the step's loads. A soft release: a freed body starts with the rates of the held one, not
+  /// those of its periodic motion, and the difference (a drift of the mean pitch and speed
+  /// away from the rates at the release) is damped out while C is faded to zero.
+  void set_body_damping(const std::array<double, 6>& C, const std::array<double, 6>& rate = {}) {
+    body_damping_ = C;
+    body_damping_rate_ = rate;
+  }
 
   const StepReport& report() const { return r_; }  ///< of the last step
   const CouplingOptions& options() const { return o_; }
@@ -221,9 +224,9 @@ class CoupledBird {
   bird::Gait gait_;
   multibody::PrescribedMotion motion_;  ///< the gait and the Prescribed body coordinates
   BodyMotion body_;
-  std::array<double, 6> body_q0_{};       ///< m or rad: Prescribed body coordinates at body_t0_
-  double body_t0_ = 0;                    ///< s
-  std::array<double, 6> body_damping_{};  ///< set_body_damping
+  std::array<double, 6> body_q0_{};  ///< m or rad: Prescribed body coordinates at body_t0_
+  double body_t0_ = 0;               ///< s
+  std::array<double, 6> body_damping_{}, body_damping_rate_{};  ///< set_body_damping
   multibody::State s_;
   multibody::Integrator integ_;
   multibody::Data d_, d_lines_;
