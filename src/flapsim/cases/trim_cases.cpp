@@ -25,7 +25,7 @@ constexpr std::array<double, 4> kTrimGait = {3.03, 4, 24.47, 29.92};
 
 void trim_keys(Schema& s) {
   flight_keys(s, kTrimGait, 4);
-  s.integer("trim.free_periods", 30, {1, 10000}, "periods flown free after the release");
+  s.integer("trim.free_periods", 20, {1, 10000}, "periods flown free after the release");
   s.integer("trim.check_periods", 5, {1, 1000}, "the last periods the checks are made on");
   s.real("tolerance.velocity", 0.05, Schema::positive(), "m/s",
          "|mean v_X|, |mean v_Z| of each checked period <= this");
