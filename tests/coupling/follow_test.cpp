@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "flapsim/coupling/control_volume.hpp"
 #include "flapsim/coupling/step.hpp"
 #include "flapsim/vpm/solver.hpp"
 #include "settled_bird.hpp"
@@ -65,6 +66,48 @@ TEST(FollowBody, ALockedBirdNeverMovesTheGrid) {
   for (int i = 0; i < 4; ++i) a.step();
   EXPECT_EQ(a.grid_shift_cells(), (std::array<int, 3>{0, 0, 0}));
   EXPECT_EQ(a.flow().grid().origin, tiny().vpm.grid.origin);
+}
+
+TEST(FollowBody, ControlVolumeBoxesMoveWithTheGridAndRestartTheirRecord) {
+  // Birds b and c fly the same flow; under b the grid moves one cell forward after its 4th
+  // step, and b's box moves with it (by h); c's box sits from the start where b's box goes. b's
+  // box has no force for the two samples after the move (eq. 17's central difference needs three
+  // samples of one box) and then measures what c's measures.
+  CouplingOptions o = tiny();
+  o.vpm.outflow.enabled = false;  // then the grid's move leaves the flow unchanged (test above)
+  CoupledBird b(o), c(o);
+  const double h = o.vpm.grid.h;
+  const wake::Box box{Vec3(-0.65, -0.75, -0.55), Vec3(0.25, 0.75, 0.55)};
+  const wake::Box ahead{box.lo + Vec3(h, 0, 0), box.hi + Vec3(h, 0, 0)};
+  BirdControlVolume cb(b, {box}, Vec3::Zero(), "test"), cc(c, {ahead}, Vec3::Zero(), "test");
+  const Vec3 lo0 = cb.box(0).snapped_box().lo;
+  std::vector<bool> ready_b;
+  double worst = 0;
+  for (int i = 0; i < 9; ++i) {
+    cb.before_step(b);
+    cc.before_step(c);
+    const double t = b.state().t;
+    ASSERT_EQ(b.step().status, Status::ok);
+    ASSERT_EQ(c.step().status, Status::ok);
+    cb.after_step(b, t);
+    cc.after_step(c, t);
+    ready_b.push_back(cb.ready());
+    if (cb.ready() && i > 3) {
+      const Vec3 fb = cb.box(0).result().force, fc = cc.box(0).result().force;
+      worst = std::max(worst, (fb - fc).norm() / fc.norm());
+    }
+    if (i == 3) b.flow().shift_grid({1, 0, 0});
+  }
+  EXPECT_EQ(cb.moves(), 1);
+  EXPECT_EQ(cc.moves(), 0);
+  EXPECT_NEAR(cb.box(0).snapped_box().lo.x(), lo0.x() + h, 1e-12);
+  // Samples 0-1: filling; 2-3: ready; the move before sample 4: 4-5 filling again; 6-8 ready.
+  const std::vector<bool> expected{false, false, true, true, false, false, true, true, true};
+  EXPECT_EQ(ready_b, expected);
+  // Same box, same flow up to the grid move's edge effect (7e-7 of the lines' force, test
+  // above; measured here: 6.6e-6 of the control-volume force): 1e-4 leaves room for it; a box on
+  // the wrong nodes or a stale sub-grid origin changes the force by tens of per cent.
+  EXPECT_LT(worst, 1e-4) << worst;
 }
 
 }  // namespace
