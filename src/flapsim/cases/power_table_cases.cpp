@@ -99,7 +99,7 @@ void run_power_table(const Params& p, scenario::RunContext& ctx) {
         vmax = std::max({vmax, std::abs(m.vX), std::abs(m.vZ)});
       }
       e.trimmed = flew && vmax <= tol;
-      e.detail = flew ? fmt("largest |mean v| %.3g m/s", vmax) : f.run.status_detail;
+      e.detail = flew ? fmt("largest mean speed %.3g m/s", vmax) : f.run.status_detail;
       table.push_back(e);
     }
 
@@ -190,7 +190,7 @@ FLAPSIM_REGISTER_KIND(power_table, [] {
     return coupled_plan(p,
                         int(p.integer("control.hold_periods") + p.integer("power.free_periods")));
   };
-  k.plot_scripts = std::vector<std::string>({"plot_flight.py"});
+  k.plot_scripts = std::vector<std::string>({"plot_power.py"});
   return k;
 }());
 
