@@ -80,6 +80,9 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
            "when the loops act: after each period on its means (period), or after every flow "
            "step on the running mean over the last period, eq. 7 at every t (step; each new "
            "gait target then blends in over gait.blend_time, C²)");
+  s.string("control.allocate", std::string("all"), {"all", "hold-A_sY"},
+           "gait parameters the loops move: all four by S+ (eq. 11, the paper's), or "
+           "q0_sY, A_sX, q0_sZ with A_sY held (S restricted to those columns: square, inverted)");
   s.string("control.free", std::string("x-z"), {"x-z-pitch", "x-z", "pitch"},
            "body coordinates freed at the release, the others stay locked (x-z-pitch: the "
            "paper's; its freed pitch diverges faster than the period-mean loops act, "
@@ -184,8 +187,12 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
       if (k == plan.hold_periods) {  // the release: X, Z and pitch fly from here on
         out.release_period = k;
         out.inertia_Y = pitch_inertia(bird, bird.data_at_lines());
+        // With A_sY held its column of S is zero: S+ then has a zero row for it and inverts
+        // the other three columns.
+        MatX S_alloc = S;
+        if (p.string("control.allocate") == "hold-A_sY") S_alloc.col(1).setZero();
         out.model =
-            fc::longitudinal_model(S, q, run.result().mass, out.inertia_Y,
+            fc::longitudinal_model(S_alloc, q, run.result().mass, out.inertia_Y,
                                    p.real("control.a_translation"), p.real("control.a_pitch"));
         ctl = std::make_unique<fc::LongitudinalController>(out.model);
         cp::BodyMotion m = plan.hold;

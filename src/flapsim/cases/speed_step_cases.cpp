@@ -26,6 +26,10 @@ constexpr std::array<double, 4> kStepGait = {3.03, 4, 24.47, 29.92};  // as ibis
 
 void speed_step_keys(Schema& s) {
   flight_keys(s, kStepGait, 4);
+  // The step asks for thrust far from the equilibrium: the pseudo-inverse over all four
+  // parameters puts most of it into A_sY, whose thrust reverses past A_sY = 0, outside S's
+  // range, and the loops wind up (docs/control.md, "Speed step"); A_sY held, they do not.
+  s.set_default("control.allocate", std::string("hold-A_sY"));
   s.real("speed.v_start", -1.0, {-5, 5}, "m/s", "reference v_X in the domain before the step");
   s.real("speed.v_end", 1.0, {-5, 5}, "m/s", "reference v_X after the step");
   s.real("speed.t_step", 20.0, Schema::positive(), "s", "start of the ramp");
