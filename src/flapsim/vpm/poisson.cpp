@@ -42,9 +42,11 @@ void init_fftw_threads() {
 }
 
 struct Plans {
-  fftw_plan fx = nullptr, bx = nullptr;  // x pass (r2c/c2r), in place on the lines of a plane
+  // x pass (r2c/c2r), one line: from the thread's scratch (M0 reals) into the buffer and back.
+  fftw_plan fx = nullptr, bx = nullptr;
   // y pass, per plane and component on blocks of kZChunk kx columns (and the remainder) copied
-  // into the thread's scratch (column l at l * D1, contiguous).
+  // into the thread's scratch (column l at l * D1, contiguous), transformed into the block
+  // after it (at kZChunk * D1).
   fftw_plan fy = nullptr, by = nullptr, fy_rem = nullptr, by_rem = nullptr;
   // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) on a
   // per-thread scratch (column c of component q at q * kZChunk * D + c * D, contiguous) with
@@ -57,6 +59,14 @@ constexpr int kZChunk = 16;
 
 // Pads a stride of m complex values off a multiple of 4 KiB (cache-set aliasing, see the ctor).
 std::size_t unaliased(std::size_t m) { return (m * sizeof(fftw_complex)) % 4096 < 256 ? m + 4 : m; }
+
+// True when a plan contains a buffered sub-plan (FFTW's "...-buffered-..." solvers).
+bool uses_buffers(const fftw_plan p) {
+  char* s = fftw_sprint_plan(p);
+  const bool b = s != nullptr && std::strstr(s, "buffered") != nullptr;
+  std::free(s);
+  return b;
+}
 
 // The FFT buffer: 2 MiB aligned and advised as transparent huge pages (Linux), then zeroed by
 // the solver's threads. Touching every page here moves the page faults of the first solve (one
@@ -136,7 +146,9 @@ struct PoissonSolver::Impl {
   void z_pass(int ncomp, const Plans& p, const Mul& mul);
   void y_pass(fftw_complex* b, fftw_complex* t, const Plans& p, bool forward) const;
   void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
-  std::size_t scratch_size() const { return std::max(3 * kZChunk * D, kZChunk * D1); }
+  std::size_t scratch_size() const {  // complex values: z chunk, two y blocks, or one x line
+    return std::max({3 * kZChunk * D, 2 * kZChunk * D1, std::size_t(M[0] + 1) / 2});
+  }
   std::size_t zidx(int f0, int f1, int f2) const {
     return std::size_t(f2) + std::size_t(F[2]) * (std::size_t(f0) + std::size_t(F[0]) * f1);
   }
@@ -203,43 +215,54 @@ PoissonSolver::Impl::~Impl() {
 
 void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
   const int x = int(X), m1 = M[1], m2 = M[2];
-  const int nc = int(ncplx);
-  double* rb = reinterpret_cast<double*>(buf);
   // x and y: one z-plane k < n2 at a time (single-threaded plans executed by the OpenMP threads
-  // on each plane, so copy, x and y transforms of a plane stay in cache). With Estimate, FFTW
-  // picks buffered sub-plans for lengths with factors 5 or 7 (196 = 4 * 49), which allocate
-  // their buffer at every execution; the x and y plans forbid them (a planner restriction, still
-  // deterministic; as fast within the noise on the default run's grid, without those
-  // allocations). The z plans keep them: there FFTW's buffered codelets are the fast ones (128^3).
-  // Lengths FFTW cannot plan without buffering (some odd ones) fall back to the plain flags.
+  // on each plane, so copy, x and y transforms of a plane stay in cache), out of place: a line
+  // (x) or a block of columns (y) goes from the thread's scratch into the buffer or a second
+  // scratch block. For these lengths FFTW's Estimate planner picks much better plans out of
+  // place than in place (196 = 4 * 49: the r2c of a line 1.8x, the 80-point y block 1.3x
+  // faster; the in-place ones approach it only with Measure, whose plans depend on timings).
+  // A plan with a buffered sub-plan (which allocates its buffer at every execution) is
+  // replanned without buffering; the z plans keep them: there FFTW's buffered codelets are the
+  // fast ones (128^3).
   fftw_plan_with_nthreads(1);
-  const unsigned no_buffering = flags & FFTW_ESTIMATE ? FFTW_NO_BUFFERING : 0u;
-  for (const unsigned xy : {flags | no_buffering, flags}) {
-    {  // x: r2c in place on the lines j < n1 of a plane (the others are zero padding)
-      fftw_iodim dim{M[0], 1, 1};
-      fftw_iodim hm[2] = {{n[1], 2 * x, x}, {ncomp, 2 * nc, nc}};
-      p.fx = fftw_plan_guru_dft_r2c(1, &dim, 2, hm, rb, buf, xy);
-      fftw_iodim hb[2] = {{n[1], x, 2 * x}, {ncomp, nc, 2 * nc}};
-      p.bx = fftw_plan_guru_dft_c2r(1, &dim, 2, hb, buf, rb, xy | FFTW_DESTROY_INPUT);
-    }
-    {  // y: blocks of kZChunk kx columns in the scratch (contiguous transforms, stride 1)
-      const int d1 = int(D1), rem = x % kZChunk;
-      fftw_iodim dim{m1, 1, 1};
-      fftw_iodim hm{std::min(kZChunk, x), d1, d1};
-      fftw_complex* t = scratch[0];
-      p.fy = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_FORWARD, xy);
-      p.by = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_BACKWARD, xy);
-      if (rem > 0 && x > kZChunk) {
-        hm.n = rem;
-        p.fy_rem = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_FORWARD, xy);
-        p.by_rem = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_BACKWARD, xy);
+  const bool estimate = (flags & FFTW_ESTIMATE) != 0;
+  auto unbuffered = [&](auto make) {  // make(flags) -> plan
+    fftw_plan q = make(flags);
+    if (q && estimate && uses_buffers(q)) {
+      fftw_plan r = make(flags | FFTW_NO_BUFFERING);
+      if (r) {
+        fftw_destroy_plan(q);
+        q = r;
       }
     }
-    const bool rem_ok = x % kZChunk == 0 || x <= kZChunk || (p.fy_rem && p.by_rem);
-    if ((p.fx && p.bx && p.fy && p.by && rem_ok) || xy == flags) break;
-    for (fftw_plan* q : {&p.fx, &p.bx, &p.fy, &p.by, &p.fy_rem, &p.by_rem}) {
-      if (*q) fftw_destroy_plan(*q);
-      *q = nullptr;
+    return q;
+  };
+  double* line = reinterpret_cast<double*>(scratch[0]);  // M0 reals
+  {  // x: r2c of one line (M0 reals, the n0 values then zeros) into the buffer, and back
+    fftw_iodim dim{M[0], 1, 1};
+    fftw_iodim one{1, 1, 1};
+    p.fx = unbuffered(
+        [&](unsigned f) { return fftw_plan_guru_dft_r2c(1, &dim, 1, &one, line, buf, f); });
+    p.bx = unbuffered([&](unsigned f) {
+      return fftw_plan_guru_dft_c2r(1, &dim, 1, &one, buf, line, f | FFTW_DESTROY_INPUT);
+    });
+  }
+  {  // y: blocks of kZChunk kx columns in the scratch (contiguous transforms, stride 1)
+    const int d1 = int(D1), rem = x % kZChunk;
+    fftw_iodim dim{m1, 1, 1};
+    fftw_iodim hm{std::min(kZChunk, x), d1, d1};
+    fftw_complex* t = scratch[0];
+    fftw_complex* t2 = t + kZChunk * D1;
+    auto dft = [&](int sign) {
+      return unbuffered(
+          [&](unsigned f) { return fftw_plan_guru_dft(1, &dim, 1, &hm, t, t2, sign, f); });
+    };
+    p.fy = dft(FFTW_FORWARD);
+    p.by = dft(FFTW_BACKWARD);
+    if (rem > 0 && x > kZChunk) {
+      hm.n = rem;
+      p.fy_rem = dft(FFTW_FORWARD);
+      p.by_rem = dft(FFTW_BACKWARD);
     }
   }
   {  // z: chunks of kZChunk columns in the scratch (contiguous transforms, stride 1)
@@ -369,22 +392,21 @@ void PoissonSolver::Impl::build_green() {
 }
 
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
-  const std::size_t x = X, plane = P;
+  const std::size_t x = X, plane = P, n0 = std::size_t(n[0]), m0 = std::size_t(M[0]);
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (int k = 0; k < n[2]; ++k) {  // (the y and z padding are zeroed in the scratch)
     fftw_complex* t = scratch[omp_get_thread_num()];
+    double* line = reinterpret_cast<double*>(t);  // the n0 values, then zeros up to M0
+    std::memset(line + n0, 0, sizeof(double) * (m0 - n0));
     for (int c = 0; c < ncomp; ++c) {
-      fftw_complex* b = buf + c * ncplx;
+      fftw_complex* b = buf + c * ncplx + plane * k;
       const double* src = in[c]->data();
       for (int j = 0; j < n[1]; ++j) {
-        double* line = reinterpret_cast<double*>(b + x * j + plane * k);
-        std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n[0]);
-        std::memset(line + n[0], 0, sizeof(double) * (2 * x - n[0]));
+        std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n0);
+        fftw_execute_dft_r2c(p.fx, line, b + x * j);
       }
     }
-    fftw_complex* b = buf + plane * k;
-    fftw_execute_dft_r2c(p.fx, reinterpret_cast<double*>(b), b);
-    for (int c = 0; c < ncomp; ++c) y_pass(b + c * ncplx, t, p, true);
+    for (int c = 0; c < ncomp; ++c) y_pass(buf + c * ncplx + plane * k, t, p, true);
   }
 }
 
@@ -406,14 +428,15 @@ void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& 
     if (rows_in < m1)
       for (std::size_t l = 0; l < len; ++l)
         std::memset(t + l * d1 + rows_in, 0, sizeof(fftw_complex) * (m1 - rows_in));
+    fftw_complex* t2 = t + kZChunk * d1;
     if (forward)
-      fftw_execute_dft(full ? p.fy : p.fy_rem, t, t);
+      fftw_execute_dft(full ? p.fy : p.fy_rem, t, t2);
     else
-      fftw_execute_dft(full ? p.by : p.by_rem, t, t);
+      fftw_execute_dft(full ? p.by : p.by_rem, t, t2);
     for (std::size_t j = 0; j < rows_out; ++j)
       for (std::size_t l = 0; l < len; ++l) {
-        b[j * x + x0 + l][0] = t[l * d1 + j][0];
-        b[j * x + x0 + l][1] = t[l * d1 + j][1];
+        b[j * x + x0 + l][0] = t2[l * d1 + j][0];
+        b[j * x + x0 + l][1] = t2[l * d1 + j][1];
       }
   }
 }
@@ -466,19 +489,19 @@ void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
 }
 
 void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, const Plans& p) {
-  const std::size_t x = X, plane = P;
+  const std::size_t x = X, plane = P, n0 = std::size_t(n[0]);
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (int k = 0; k < n[2]; ++k) {
-    fftw_complex* b = buf + plane * k;
     fftw_complex* t = scratch[omp_get_thread_num()];
-    for (int c = 0; c < ncomp; ++c) y_pass(b + c * ncplx, t, p, false);
-    fftw_execute_dft_c2r(p.bx, b, reinterpret_cast<double*>(b));
+    double* line = reinterpret_cast<double*>(t);  // M0 values, of which the first n0 are kept
     for (int c = 0; c < ncomp; ++c) {
-      const fftw_complex* bc = buf + c * ncplx;
+      fftw_complex* b = buf + c * ncplx + plane * k;
+      y_pass(b, t, p, false);
       double* dst = out[c]->data();
-      for (int j = 0; j < n[1]; ++j)
-        std::memcpy(dst + grid.index(0, j, k),
-                    reinterpret_cast<const double*>(bc + x * j + plane * k), sizeof(double) * n[0]);
+      for (int j = 0; j < n[1]; ++j) {
+        fftw_execute_dft_c2r(p.bx, b + x * j, line);
+        std::memcpy(dst + grid.index(0, j, k), line, sizeof(double) * n0);
+      }
     }
   }
 }
