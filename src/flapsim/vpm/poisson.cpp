@@ -50,11 +50,13 @@ struct Plans {
   fftw_plan fy = nullptr, by = nullptr, fy_rem = nullptr, by_rem = nullptr;
   // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) on a
   // per-thread scratch (column c of component q at q * kZChunk * D + c * D, contiguous) with
-  // single-threaded plans, so that forward z, the multiply and backward z stay in cache.
+  // single-threaded plans, so that forward z, the multiply and backward z stay in cache; out of
+  // place into the chunk after it and back (Estimate's out-of-place plans are 1.5x faster at
+  // M2 = 96 or 256, as fast at 64).
   fftw_plan zf = nullptr, zb = nullptr, zf_rem = nullptr, zb_rem = nullptr;
 };
 
-// Columns per z chunk: 3 x 16 x 260 x 16 B = 200 KB of scratch per thread at n = 128 (L2).
+// Columns per z chunk: 2 x 3 x 16 x 260 x 16 B = 400 KB of scratch per thread at n = 128 (L2).
 constexpr int kZChunk = 16;
 
 // Pads a stride of m complex values off a multiple of 4 KiB (cache-set aliasing, see the ctor).
@@ -146,8 +148,8 @@ struct PoissonSolver::Impl {
   void z_pass(int ncomp, const Plans& p, const Mul& mul);
   void y_pass(fftw_complex* b, fftw_complex* t, const Plans& p, bool forward) const;
   void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
-  std::size_t scratch_size() const {  // complex values: z chunk, two y blocks, or one x line
-    return std::max({3 * kZChunk * D, 2 * kZChunk * D1, std::size_t(M[0] + 1) / 2});
+  std::size_t scratch_size() const {  // complex values: two z chunks, two y blocks, or one x line
+    return std::max({2 * 3 * kZChunk * D, 2 * kZChunk * D1, std::size_t(M[0] + 1) / 2});
   }
   std::size_t zidx(int f0, int f1, int f2) const {
     return std::size_t(f2) + std::size_t(F[2]) * (std::size_t(f0) + std::size_t(F[0]) * f1);
@@ -271,12 +273,14 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     const int columns = x * m1, rem = columns % kZChunk;
     fftw_iodim hm[2] = {{std::min(kZChunk, columns), d, d}, {ncomp, cs, cs}};
     fftw_complex* t = scratch[0];
-    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_FORWARD, flags);
-    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_BACKWARD, flags);
+    fftw_complex* t2 = t + 3 * cs;  // forward t -> t2, multiply in t2, backward t2 -> t
+    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags);
+    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t2, t, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
     if (rem > 0 && columns > kZChunk) {
       hm[0].n = rem;
-      p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_FORWARD, flags);
-      p.zb_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_BACKWARD, flags);
+      p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags);
+      p.zb_rem =
+          fftw_plan_guru_dft(1, &dim, 2, hm, t2, t, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
       FLAPSIM_CHECK(p.zf_rem && p.zb_rem, "PoissonSolver: FFTW planning failed");
     }
     fftw_plan_with_nthreads(nthreads);
@@ -442,10 +446,10 @@ void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& 
 }
 
 // For each chunk of (kx, ky) columns: copy the planes k < n2 into the thread's scratch and zero
-// the padding there, forward z, mul(t, len, i, j) on the chunk (t: the scratch, column c of
-// component q at t + q * kZChunk * D + c * D; i, j: the kx, ky index of each column), backward
-// z, copy the planes k < n2 back. Chunks are independent: static OpenMP schedule, results
-// independent of the thread count.
+// the padding there, forward z into the second chunk, mul(t, len, i, j) on it (t: that chunk,
+// column c of component q at t + q * kZChunk * D + c * D; i, j: the kx, ky index of each
+// column), backward z into the first, copy the planes k < n2 back. Chunks are independent: static
+// OpenMP schedule, results independent of the thread count.
 template <class Mul>
 void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
   const std::size_t x = X, plane = P, d = D, cs = kZChunk * D, n2 = n[2], m2 = M[2];
@@ -473,9 +477,10 @@ void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
         for (int l = 0; l < len; ++l)
           std::memset(tc + l * d + n2, 0, sizeof(fftw_complex) * (m2 - n2));
     }
-    fftw_execute_dft(full ? p.zf : p.zf_rem, t, t);
-    mul(t, len, ii, jj);
-    fftw_execute_dft(full ? p.zb : p.zb_rem, t, t);
+    fftw_complex* t2 = t + 3 * cs;
+    fftw_execute_dft(full ? p.zf : p.zf_rem, t, t2);
+    mul(t2, len, ii, jj);
+    fftw_execute_dft(full ? p.zb : p.zb_rem, t2, t);
     for (int c = 0; c < ncomp; ++c) {
       fftw_complex* b = buf + c * ncplx + p0;
       const fftw_complex* tc = t + c * cs;
