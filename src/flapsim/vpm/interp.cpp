@@ -351,9 +351,20 @@ void m2p_interleaved_run(const Grid& g, const std::array<bool, 3>& periodic, Ker
         point_stencil<4>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
       else
         point_stencil<6>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
-      for (int c = 0; c < nf; ++c) acc[c] = 0.0;
-      for (int t = 0; t < m3; ++t)
-        for (int c = 0; c < nf; ++c) acc[c] += w[t] * f[snf * id[t] + std::size_t(c)];
+      if (nf == 6) {  // (the stage M2P: the same sums with the count known)
+        double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
+        for (int t = 0; t < m3; ++t) {
+          const double* v = f + 6 * id[t];
+          const double wt = w[t];
+          a0 += wt * v[0], a1 += wt * v[1], a2 += wt * v[2];
+          a3 += wt * v[3], a4 += wt * v[4], a5 += wt * v[5];
+        }
+        acc[0] = a0, acc[1] = a1, acc[2] = a2, acc[3] = a3, acc[4] = a4, acc[5] = a5;
+      } else {
+        for (int c = 0; c < nf; ++c) acc[c] = 0.0;
+        for (int t = 0; t < m3; ++t)
+          for (int c = 0; c < nf; ++c) acc[c] += w[t] * f[snf * id[t] + std::size_t(c)];
+      }
     }
     for (int c = 0; c < nf; ++c) out[c][q] = acc[c];
   }
