@@ -43,25 +43,36 @@ inline Axis axis_nodes(int i0, int m, int n, bool periodic) {
   return ax;
 }
 
-// Tensor-product weights and node indices of one point's stencil (M^3 entries; weight 0 and
-// index 0 for nodes outside an unbounded grid). Index i + n0 j + zstride k (zstride 0: the
-// grid's n0 n1; the P2M target's padded planes otherwise).
+// One point's stencil near an edge, per axis: the M weights (kernels.hpp, stencil1) and node
+// indices, wrapped along periodic axes; weight 0 and index 0 for nodes outside an unbounded grid.
+struct EdgeStencil {
+  Stencil1 st[3];
+  Axis ax[3];
+  EdgeStencil(Kernel kernel, const Grid& g, const std::array<bool, 3>& periodic, int m, double x,
+              double y, double z) {
+    const double xs[3] = {x, y, z};
+    for (int a = 0; a < 3; ++a) {
+      st[a] = stencil1(kernel, (xs[a] - g.origin[a]) / g.h);
+      ax[a] = axis_nodes(st[a].i0, m, g.n[a], periodic[a]);
+      for (int b = 0; b < m; ++b)
+        if (!ax[a].valid[b]) {
+          st[a].w[b] = 0.0;
+          ax[a].idx[b] = 0;
+        }
+    }
+  }
+};
+
+// Tensor-product weights w = wx (wy wz) and node indices of one point's stencil (M^3 entries,
+// z slowest, x fastest; EdgeStencil's zeros outside an unbounded grid). Index i + n0 j +
+// zstride k (zstride 0: the grid's n0 n1).
 template <int M>
 inline void point_stencil(Kernel kernel, const Grid& g, const std::array<bool, 3>& periodic,
                           double x, double y, double z, double* w, std::size_t* id,
                           std::size_t zstride = 0) {
-  Stencil1 st[3];
-  Axis ax[3];
-  const double xs[3] = {x, y, z};
-  for (int a = 0; a < 3; ++a) {
-    st[a] = stencil1(kernel, (xs[a] - g.origin[a]) / g.h);
-    ax[a] = axis_nodes(st[a].i0, M, g.n[a], periodic[a]);
-    for (int b = 0; b < M; ++b)
-      if (!ax[a].valid[b]) {
-        st[a].w[b] = 0.0;
-        ax[a].idx[b] = 0;
-      }
-  }
+  const EdgeStencil es(kernel, g, periodic, M, x, y, z);
+  const Stencil1* st = es.st;
+  const Axis* ax = es.ax;
   const std::size_t n0 = std::size_t(g.n[0]);
   const std::size_t n01 = zstride > 0 ? zstride : n0 * std::size_t(g.n[1]);
   int q = 0;
@@ -262,6 +273,49 @@ inline void scatter_interior<4>(const PointStencil<4>& ps, const Scatter3& t, co
     }
 }
 
+// Near an edge (wrapped or clipped), row by row: the products and the order of point_stencil
+// and its loop over the M^3 nodes, without the tables. P2M of strengths a (1/s) into t.
+template <int M>
+inline void scatter_edge(const EdgeStencil& es, const Scatter3& t, const double* a) {
+  for (int kk = 0; kk < M; ++kk) {
+    const double wz = es.st[2].w[kk];
+    const std::size_t oz = t.plane * std::size_t(es.ax[2].idx[kk]);
+    for (int jj = 0; jj < M; ++jj) {
+      const double wyz = es.st[1].w[jj] * wz;
+      double* row = t.s3 + 3 * (oz + t.n0 * std::size_t(es.ax[1].idx[jj]));
+      for (int ii = 0; ii < M; ++ii) {
+        const double w = es.st[0].w[ii] * wyz;
+        double* v = row + 3 * std::size_t(es.ax[0].idx[ii]);
+        v[0] += w * a[0];
+        v[1] += w * a[1];
+        v[2] += w * a[2];
+      }
+    }
+  }
+}
+
+// M2P of six interleaved fields f[6 node + c] near an edge, the same way: acc[c] (6 values).
+template <int M>
+inline void gather_edge6(const EdgeStencil& es, const Grid& g, const double* f, double* acc) {
+  const std::size_t n0 = std::size_t(g.n[0]), n01 = n0 * std::size_t(g.n[1]);
+  double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
+  for (int kk = 0; kk < M; ++kk) {
+    const double wz = es.st[2].w[kk];
+    const std::size_t oz = n01 * std::size_t(es.ax[2].idx[kk]);
+    for (int jj = 0; jj < M; ++jj) {
+      const double wyz = es.st[1].w[jj] * wz;
+      const double* row = f + 6 * (oz + n0 * std::size_t(es.ax[1].idx[jj]));
+      for (int ii = 0; ii < M; ++ii) {
+        const double w = es.st[0].w[ii] * wyz;
+        const double* v = row + 6 * std::size_t(es.ax[0].idx[ii]);
+        a0 += w * v[0], a1 += w * v[1], a2 += w * v[2];
+        a3 += w * v[3], a4 += w * v[4], a5 += w * v[5];
+      }
+    }
+  }
+  acc[0] = a0, acc[1] = a1, acc[2] = a2, acc[3] = a3, acc[4] = a4, acc[5] = a5;
+}
+
 // P2M scatter of the particles, block by block in the z-block order `order` (block_start:
 // CSR offsets of the nblocks blocks; order = nullptr: the particles are in block order already);
 // phased: even blocks then odd blocks in parallel.
@@ -271,9 +325,6 @@ void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kern
                  int nblocks, bool phased, double inv_h3, const Scatter3& t) {
   const int m = kernel_support(kernel);
   auto scatter_block = [&](int b) __attribute__((always_inline)) {  // inlined into each clone
-    double w[216];
-    std::size_t id[216];
-    const int m3 = m * m * m;
     PointStencil<4> ps4;
     PointStencil<6> ps6;
     for (std::size_t r = block_start[b]; r < block_start[b + 1]; ++r) {
@@ -292,16 +343,11 @@ void p2m_scatter(const Grid& g, const std::array<bool, 3>& periodic, Kernel kern
         continue;
       }
       // (near an edge: wrapped or clipped; indices straight into the padded target)
+      const EdgeStencil es(kernel, g, periodic, m, p.x[0][q], p.x[1][q], p.x[2][q]);
       if (m == 4)
-        point_stencil<4>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id, t.plane);
+        scatter_edge<4>(es, t, av);
       else
-        point_stencil<6>(kernel, g, periodic, p.x[0][q], p.x[1][q], p.x[2][q], w, id, t.plane);
-      for (int q3 = 0; q3 < m3; ++q3) {
-        double* v = t.s3 + 3 * id[q3];
-        v[0] += w[q3] * a0;
-        v[1] += w[q3] * a1;
-        v[2] += w[q3] * a2;
-      }
+        scatter_edge<6>(es, t, av);
     }
   };
 
@@ -344,27 +390,22 @@ void m2p_interleaved_run(const Grid& g, const std::array<bool, 3>& periodic, Ker
       PointStencil<6> ps;
       if ((done = ps.set(kernel, g, sg))) gather_interleaved<6, 0>(ps, rows6, f, nf, acc);
     }
-    if (!done) {
+    if (!done && nf == 6) {  // (the stage M2P near an edge)
+      const EdgeStencil es(kernel, g, periodic, m, x[0][q], x[1][q], x[2][q]);
+      if (m == 4)
+        gather_edge6<4>(es, g, f, acc);
+      else
+        gather_edge6<6>(es, g, f, acc);
+    } else if (!done) {
       double w[216];
       std::size_t id[216];
       if (m == 4)
         point_stencil<4>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
       else
         point_stencil<6>(kernel, g, periodic, x[0][q], x[1][q], x[2][q], w, id);
-      if (nf == 6) {  // (the stage M2P: the same sums with the count known)
-        double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
-        for (int t = 0; t < m3; ++t) {
-          const double* v = f + 6 * id[t];
-          const double wt = w[t];
-          a0 += wt * v[0], a1 += wt * v[1], a2 += wt * v[2];
-          a3 += wt * v[3], a4 += wt * v[4], a5 += wt * v[5];
-        }
-        acc[0] = a0, acc[1] = a1, acc[2] = a2, acc[3] = a3, acc[4] = a4, acc[5] = a5;
-      } else {
-        for (int c = 0; c < nf; ++c) acc[c] = 0.0;
-        for (int t = 0; t < m3; ++t)
-          for (int c = 0; c < nf; ++c) acc[c] += w[t] * f[snf * id[t] + std::size_t(c)];
-      }
+      for (int c = 0; c < nf; ++c) acc[c] = 0.0;
+      for (int t = 0; t < m3; ++t)
+        for (int c = 0; c < nf; ++c) acc[c] += w[t] * f[snf * id[t] + std::size_t(c)];
     }
     for (int c = 0; c < nf; ++c) out[c][q] = acc[c];
   }
