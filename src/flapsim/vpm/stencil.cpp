@@ -86,16 +86,19 @@ Mat3 Stencils::gradient_at(const VectorField& u, int i, int j, int k) const {
 
 namespace {
 
-// The interior of one x-row (len nodes from node index `row`; all stencils plain centred):
-// out[0..len) = |grad u|^2, out[len (1 + r) + i] = rhs_r, with the same weights and the same
-// order of operations as the general path. Written as loops over the row so that they
-// vectorise; compiled for AVX2 and baseline x86-64 (same IEEE operations, same bits).
+// The x-interior of one x-row (len nodes from node index `row`, 2 <= i <= n0 - 3: plain centred
+// stencils along x; along y and z the row's own stencils, offsets off[a] and weights c1[a], c2[a],
+// the same for every node of the row, closures and wrap included): out[0..len) = |grad u|^2,
+// out[len (1 + r) + i] = rhs_r, with the same weights and the same order of operations as the
+// general path. Written as loops over the row so that they vectorise; compiled for AVX2 and
+// baseline x86-64 (same IEEE operations, same bits).
 #if defined(__GNUC__) && defined(__x86_64__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void interior_row(int len, std::size_t row, const VectorField& u, const VectorField& omega,
                   double nu, const std::array<std::array<double, 5>, 3>& c1,
                   const std::array<std::array<double, 5>, 3>& c2,
+                  const std::array<std::array<int, 5>, 3>& off,
                   const std::array<std::ptrdiff_t, 3>& sd, double* __restrict out) {
   const double* u0 = u.c[0].data() + row;
   const double* u1 = u.c[1].data() + row;
@@ -110,15 +113,18 @@ void interior_row(int len, std::size_t row, const VectorField& u, const VectorFi
   const std::ptrdiff_t st[3] = {sd[0], sd[1], sd[2]};
   // Local copies (registers): loads through the references could alias the outputs.
   double k1[3][5], k2[3][5];
+  std::ptrdiff_t o[3][5];  // offsets in values
   for (int c = 0; c < 3; ++c)
     for (int t = 0; t < 5; ++t) {
       k1[c][t] = c1[c][t];
       k2[c][t] = c2[c][t];
+      o[c][t] = std::ptrdiff_t(off[c][t]) * st[c];
     }
-#define FLAPSIM_D(K, F, C, I)                                                          \
-  (((((0.0 + K[C][0] * F[(I)-2 * st[C]]) + K[C][1] * F[(I)-st[C]]) + K[C][2] * F[I]) + \
-    K[C][3] * F[(I) + st[C]]) +                                                        \
-   K[C][4] * F[(I) + 2 * st[C]])
+#define FLAPSIM_D(K, F, C, I)                                            \
+  (((((0.0 + K[C][0] * F[(I) + o[C][0]]) + K[C][1] * F[(I) + o[C][1]]) + \
+     K[C][2] * F[(I) + o[C][2]]) +                                       \
+    K[C][3] * F[(I) + o[C][3]]) +                                        \
+   K[C][4] * F[(I) + o[C][4]])
   const bool visc = nu != 0.0;
   for (int i = 0; i < len; ++i) {
     const double g00 = FLAPSIM_D(k1, u0, 0, i), g01 = FLAPSIM_D(k1, u0, 1, i),
@@ -173,22 +179,15 @@ double Stencils::stretching_diffusion_interleaved(const VectorField& u, const Ve
 }
 
 // One sweep over the nodes; the general path uses the per-node stencil tables (closures,
-// wrap), the interior path (2 <= i, j, k <= n - 3 on every axis: plain centred stencils) the
-// same weights at fixed offsets, summed in the same order, so both give identical values.
+// wrap), the row path (2 <= i <= n0 - 3 along x, plain centred there; along y and z the row's
+// own table entries, fixed along the row) the same weights and offsets, summed in the same
+// order, so both give identical values.
 double Stencils::stretching_sweep(const VectorField& u, const VectorField& omega, double nu,
                                   VectorField* rhs, double* f6) const {
   const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
-  const bool fast = n0 >= 5 && n1 >= 5 && n2 >= 5;
-  // Interior weights (node 2 of each axis) and strides.
-  std::array<std::array<double, 5>, 3> c1{}, c2{};
+  const bool fast = n0 >= 5;  // (the x-interior 2 <= i <= n0 - 3 exists)
   std::array<std::ptrdiff_t, 3> sd{};
-  for (int a = 0; a < 3; ++a) {
-    sd[a] = static_cast<std::ptrdiff_t>(stride_[a]);
-    if (fast) {
-      c1[a] = ax_[a].d1[2];
-      c2[a] = ax_[a].d2[2];
-    }
-  }
+  for (int a = 0; a < 3; ++a) sd[a] = static_cast<std::ptrdiff_t>(stride_[a]);
   std::vector<double> slab_max(n2, 0.0);
 #pragma omp parallel
   {
@@ -235,16 +234,19 @@ double Stencils::stretching_sweep(const VectorField& u, const VectorField& omega
         }
         store(id, sv, uu);
       };
-      const bool kin = fast && k >= 2 && k <= n2 - 3;
       for (int j = 0; j < n1; ++j) {
-        if (!(kin && j >= 2 && j <= n1 - 3)) {
+        if (!fast) {
           for (int i = 0; i < n0; ++i) general(i, j);
           continue;
         }
         for (int i = 0; i < 2; ++i) general(i, j);
         const std::size_t row = grid_.index(0, j, k) + 2;
         const int len = n0 - 4;
-        interior_row(len, row, u, omega, nu, c1, c2, sd, tmp.data());
+        // The row's stencils: x at node 2 (plain centred), y at j, z at k.
+        const std::array<std::array<double, 5>, 3> c1{ax_[0].d1[2], ax_[1].d1[j], ax_[2].d1[k]},
+            c2{ax_[0].d2[2], ax_[1].d2[j], ax_[2].d2[k]};
+        const std::array<std::array<int, 5>, 3> off{ax_[0].off[2], ax_[1].off[j], ax_[2].off[k]};
+        interior_row(len, row, u, omega, nu, c1, c2, off, sd, tmp.data());
         const double* g2 = tmp.data();
         for (int i = 0; i < len; ++i)
           if (!(g2[i] <= mx)) mx = g2[i];  // same order as the general path: lets a NaN through
