@@ -56,7 +56,7 @@ struct Plans {
   fftw_plan zf = nullptr, zb = nullptr, zf_rem = nullptr, zb_rem = nullptr;
 };
 
-// Columns per z chunk: 2 x 3 x 16 x 260 x 16 B = 400 KB of scratch per thread at n = 128 (L2).
+// Columns per z chunk: 3 x 3 x 16 x 260 x 16 B = 600 KB of scratch per thread at n = 128 (L2).
 constexpr int kZChunk = 16;
 
 // Pads a stride of m complex values off a multiple of 4 KiB (cache-set aliasing, see the ctor).
@@ -148,8 +148,13 @@ struct PoissonSolver::Impl {
   void z_pass(int ncomp, const Plans& p, const Mul& mul);
   void y_pass(fftw_complex* b, fftw_complex* t, const Plans& p, bool forward) const;
   void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
-  std::size_t scratch_size() const {  // complex values: two z chunks, two y blocks, or one x line
-    return std::max({2 * 3 * kZChunk * D, 2 * kZChunk * D1, std::size_t(M[0] + 1) / 2});
+  // Per-thread scratch (complex values): three z chunks (input, spectrum, output) or two y
+  // blocks (input, output), then the x line (M0 reals), apart so that each pass's zero padding
+  // stays zero through the pass.
+  std::size_t line_offset() const { return std::max(3 * 3 * kZChunk * D, 2 * kZChunk * D1); }
+  std::size_t scratch_size() const { return line_offset() + std::size_t(M[0] + 1) / 2; }
+  double* line_scratch(fftw_complex* t) const {
+    return reinterpret_cast<double*>(t + line_offset());
   }
   std::size_t zidx(int f0, int f1, int f2) const {
     return std::size_t(f2) + std::size_t(F[2]) * (std::size_t(f0) + std::size_t(F[0]) * f1);
@@ -239,7 +244,7 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     }
     return q;
   };
-  double* line = reinterpret_cast<double*>(scratch[0]);  // M0 reals
+  double* line = line_scratch(scratch[0]);  // M0 reals
   {  // x: r2c of one line (M0 reals, the n0 values then zeros) into the buffer, and back
     fftw_iodim dim{M[0], 1, 1};
     fftw_iodim one{1, 1, 1};
@@ -273,14 +278,15 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     const int columns = x * m1, rem = columns % kZChunk;
     fftw_iodim hm[2] = {{std::min(kZChunk, columns), d, d}, {ncomp, cs, cs}};
     fftw_complex* t = scratch[0];
-    fftw_complex* t2 = t + 3 * cs;  // forward t -> t2, multiply in t2, backward t2 -> t
+    fftw_complex* t2 = t + 3 * cs;  // forward t -> t2, multiply in t2, backward t2 -> t3
+    fftw_complex* t3 = t + 6 * cs;
     p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags);
-    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t2, t, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
+    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t2, t3, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
     if (rem > 0 && columns > kZChunk) {
       hm[0].n = rem;
       p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags);
       p.zb_rem =
-          fftw_plan_guru_dft(1, &dim, 2, hm, t2, t, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
+          fftw_plan_guru_dft(1, &dim, 2, hm, t2, t3, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
       FLAPSIM_CHECK(p.zf_rem && p.zb_rem, "PoissonSolver: FFTW planning failed");
     }
     fftw_plan_with_nthreads(nthreads);
@@ -397,26 +403,36 @@ void PoissonSolver::Impl::build_green() {
 
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
   const std::size_t x = X, plane = P, n0 = std::size_t(n[0]), m0 = std::size_t(M[0]);
-#pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (int k = 0; k < n[2]; ++k) {  // (the y and z padding are zeroed in the scratch)
+  const std::size_t n1 = std::size_t(n[1]), m1 = std::size_t(M[1]), d1 = D1;
+#pragma omp parallel num_threads(nthreads)
+  {
+    // The zero padding, once per thread (the transforms read it and leave it as it is): the
+    // line's values n0.. and the rows n1.. of the y pass's input block.
     fftw_complex* t = scratch[omp_get_thread_num()];
-    double* line = reinterpret_cast<double*>(t);  // the n0 values, then zeros up to M0
+    double* line = line_scratch(t);  // the n0 values, then zeros up to M0
     std::memset(line + n0, 0, sizeof(double) * (m0 - n0));
-    for (int c = 0; c < ncomp; ++c) {
-      fftw_complex* b = buf + c * ncplx + plane * k;
-      const double* src = in[c]->data();
-      for (int j = 0; j < n[1]; ++j) {
-        std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n0);
-        fftw_execute_dft_r2c(p.fx, line, b + x * j);
+    if (m1 > n1)
+      for (int l = 0; l < kZChunk; ++l)
+        std::memset(t + l * d1 + n1, 0, sizeof(fftw_complex) * (m1 - n1));
+#pragma omp for schedule(static)
+    for (int k = 0; k < n[2]; ++k) {
+      for (int c = 0; c < ncomp; ++c) {
+        fftw_complex* b = buf + c * ncplx + plane * k;
+        const double* src = in[c]->data();
+        for (int j = 0; j < n[1]; ++j) {
+          std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n0);
+          fftw_execute_dft_r2c(p.fx, line, b + x * j);
+        }
       }
+      for (int c = 0; c < ncomp; ++c) y_pass(buf + c * ncplx + plane * k, t, p, true);
     }
-    for (int c = 0; c < ncomp; ++c) y_pass(buf + c * ncplx + plane * k, t, p, true);
   }
 }
 
 // y transforms of one plane b of one component, kZChunk kx columns at a time through the
-// scratch t: forward reads the rows j < n1 (the others are zero padding, zeroed in t) and writes
-// all M1; backward reads all M1 and writes the rows j < n1 (the only ones the c2r needs).
+// scratch t: forward reads the rows j < n1 (the others are zero padding, zeroed in t by
+// forward()) and writes all M1; backward reads all M1 and writes the rows j < n1 (the only ones
+// the c2r needs).
 void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& p,
                                  bool forward) const {
   const std::size_t x = X, d1 = D1, m1 = M[1];
@@ -429,9 +445,6 @@ void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& 
         t[l * d1 + j][0] = b[j * x + x0 + l][0];
         t[l * d1 + j][1] = b[j * x + x0 + l][1];
       }
-    if (rows_in < m1)
-      for (std::size_t l = 0; l < len; ++l)
-        std::memset(t + l * d1 + rows_in, 0, sizeof(fftw_complex) * (m1 - rows_in));
     fftw_complex* t2 = t + kZChunk * d1;
     if (forward)
       fftw_execute_dft(full ? p.fy : p.fy_rem, t, t2);
@@ -445,50 +458,55 @@ void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& 
   }
 }
 
-// For each chunk of (kx, ky) columns: copy the planes k < n2 into the thread's scratch and zero
-// the padding there, forward z into the second chunk, mul(t, len, i, j) on it (t: that chunk,
-// column c of component q at t + q * kZChunk * D + c * D; i, j: the kx, ky index of each
-// column), backward z into the first, copy the planes k < n2 back. Chunks are independent: static
-// OpenMP schedule, results independent of the thread count.
+// For each chunk of (kx, ky) columns: copy the planes k < n2 into the thread's scratch (its
+// padding planes zeroed once per thread), forward z into the second chunk, mul(t, len, i, j) on
+// it (t: that chunk, column c of component q at t + q * kZChunk * D + c * D; i, j: the kx, ky
+// index of each column), backward z into the third, copy the planes k < n2 back. Chunks are
+// independent: static OpenMP schedule, results independent of the thread count.
 template <class Mul>
 void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
   const std::size_t x = X, plane = P, d = D, cs = kZChunk * D, n2 = n[2], m2 = M[2];
   const long columns = long(X * std::size_t(M[1])), chunks = (columns + kZChunk - 1) / kZChunk;
-#pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (long q = 0; q < chunks; ++q) {
+#pragma omp parallel num_threads(nthreads)
+  {
     fftw_complex* t = scratch[omp_get_thread_num()];
-    const std::size_t p0 = std::size_t(q) * kZChunk;
-    const int len = int(std::min<long>(kZChunk, columns - long(p0)));
-    const bool full = len == kZChunk || columns <= kZChunk;
-    int ii[kZChunk], jj[kZChunk];
-    for (int c = 0; c < len; ++c) {
-      ii[c] = int((p0 + c) % x);
-      jj[c] = int((p0 + c) / x);
-    }
-    for (int c = 0; c < ncomp; ++c) {
-      const fftw_complex* b = buf + c * ncplx + p0;
-      fftw_complex* tc = t + c * cs;
-      for (std::size_t k = 0; k < n2; ++k)
-        for (int l = 0; l < len; ++l) {
-          tc[l * d + k][0] = b[plane * k + l][0];
-          tc[l * d + k][1] = b[plane * k + l][1];
-        }
-      if (m2 > n2)
-        for (int l = 0; l < len; ++l)
-          std::memset(tc + l * d + n2, 0, sizeof(fftw_complex) * (m2 - n2));
-    }
-    fftw_complex* t2 = t + 3 * cs;
-    fftw_execute_dft(full ? p.zf : p.zf_rem, t, t2);
-    mul(t2, len, ii, jj);
-    fftw_execute_dft(full ? p.zb : p.zb_rem, t2, t);
-    for (int c = 0; c < ncomp; ++c) {
-      fftw_complex* b = buf + c * ncplx + p0;
-      const fftw_complex* tc = t + c * cs;
-      for (std::size_t k = 0; k < n2; ++k)
-        for (int l = 0; l < len; ++l) {
-          b[plane * k + l][0] = tc[l * d + k][0];
-          b[plane * k + l][1] = tc[l * d + k][1];
-        }
+    if (m2 > n2)
+      for (int c = 0; c < ncomp; ++c)
+        for (int l = 0; l < kZChunk; ++l)
+          std::memset(t + c * cs + l * d + n2, 0, sizeof(fftw_complex) * (m2 - n2));
+#pragma omp for schedule(static)
+    for (long q = 0; q < chunks; ++q) {
+      const std::size_t p0 = std::size_t(q) * kZChunk;
+      const int len = int(std::min<long>(kZChunk, columns - long(p0)));
+      const bool full = len == kZChunk || columns <= kZChunk;
+      int ii[kZChunk], jj[kZChunk];
+      for (int c = 0; c < len; ++c) {
+        ii[c] = int((p0 + c) % x);
+        jj[c] = int((p0 + c) / x);
+      }
+      for (int c = 0; c < ncomp; ++c) {
+        const fftw_complex* b = buf + c * ncplx + p0;
+        fftw_complex* tc = t + c * cs;
+        for (std::size_t k = 0; k < n2; ++k)
+          for (int l = 0; l < len; ++l) {
+            tc[l * d + k][0] = b[plane * k + l][0];
+            tc[l * d + k][1] = b[plane * k + l][1];
+          }
+      }
+      fftw_complex* t2 = t + 3 * cs;
+      fftw_complex* t3 = t + 6 * cs;
+      fftw_execute_dft(full ? p.zf : p.zf_rem, t, t2);
+      mul(t2, len, ii, jj);
+      fftw_execute_dft(full ? p.zb : p.zb_rem, t2, t3);
+      for (int c = 0; c < ncomp; ++c) {
+        fftw_complex* b = buf + c * ncplx + p0;
+        const fftw_complex* tc = t3 + c * cs;
+        for (std::size_t k = 0; k < n2; ++k)
+          for (int l = 0; l < len; ++l) {
+            b[plane * k + l][0] = tc[l * d + k][0];
+            b[plane * k + l][1] = tc[l * d + k][1];
+          }
+      }
     }
   }
 }
@@ -498,7 +516,7 @@ void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, c
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (int k = 0; k < n[2]; ++k) {
     fftw_complex* t = scratch[omp_get_thread_num()];
-    double* line = reinterpret_cast<double*>(t);  // M0 values, of which the first n0 are kept
+    double* line = line_scratch(t);  // M0 values, of which the first n0 are kept
     for (int c = 0; c < ncomp; ++c) {
       fftw_complex* b = buf + c * ncplx + plane * k;
       y_pass(b, t, p, false);
