@@ -558,20 +558,20 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
   const std::size_t n0 = std::size_t(grid_.n[0]), n01 = n0 * std::size_t(grid_.n[1]);
   std::size_t plane = n01;
   if ((plane * sizeof(double)) % 4096 < 512) plane += 8;  // off multiples of 4 KiB
-  scatter3_.resize(3 * plane * std::size_t(nz));
+  // The target is all zeros between calls: the unpack below clears what it reads, and the
+  // scatter writes only inside the slab it unpacks.
+  if (scatter3_.size() != 3 * plane * std::size_t(nz)) scatter3_.assign(3 * plane * nz, 0.0);
   double* s3 = scatter3_.data();
   const std::size_t row0 = n0 * std::size_t(jlo), rows = n0 * std::size_t(jhi - jlo + 1);
-#pragma omp parallel for schedule(static)
-  for (int k = klo; k <= khi; ++k)
-    std::fill_n(s3 + 3 * (plane * std::size_t(k) + row0), 3 * rows, 0.0);
   p2m_scatter(grid_, periodic_, kernel_, p, sorted ? nullptr : order_.data(), block_start_.data(),
               nblocks, phased, inv_h3, Scatter3{s3, n0, plane});
-  // Unpack (omega = or += the scattered sums, node by node: the same sums in the same order).
+  // Unpack (omega = or += the scattered sums, node by node: the same sums in the same order),
+  // clearing the target behind.
   if (!accumulate && !whole)
     for (int c = 0; c < 3; ++c) std::fill(omega.c[c].begin(), omega.c[c].end(), 0.0);
 #pragma omp parallel for schedule(static)
   for (int k = klo; k <= khi; ++k) {
-    const double* src = s3 + 3 * (plane * std::size_t(k) + row0);
+    double* src = s3 + 3 * (plane * std::size_t(k) + row0);
     const std::size_t off = n01 * std::size_t(k) + row0;
     double* w0 = omega.c[0].data() + off;
     double* w1 = omega.c[1].data() + off;
@@ -589,7 +589,9 @@ void Interpolator::p2m(const Particles& p, VectorField& omega, bool accumulate) 
         w2[i] = src[3 * i + 2];
       }
     }
+    std::fill_n(src, 3 * rows, 0.0);
   }
+  s3[0] = s3[1] = s3[2] = 0.0;  // (edge stencils send their zero weights to node 0)
 }
 
 void Interpolator::m2p(const std::vector<const double*>& fields,
