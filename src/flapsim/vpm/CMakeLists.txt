@@ -1,9 +1,11 @@
 # Two libraries, so that the Poisson solver builds and tests on its own:
 #   flapsim::vpm_poisson  grid, fields, Green's functions, unbounded/periodic FFT Poisson solver
-#                         (green.cpp, poisson.cpp; grid.hpp holds the grid and fields)
+#                         (green.cpp, poisson.cpp, poisson_green.cpp; grid.hpp holds the grid
+#                         and fields)
 #   flapsim::vpm          everything else: particles, kernels, RK3, remesh, reprojection, ...
 # Reference fields, convergence studies and validation runs live in src/flapsim/validation/.
-set(vpm_poisson_sources ${CMAKE_CURRENT_SOURCE_DIR}/green.cpp ${CMAKE_CURRENT_SOURCE_DIR}/poisson.cpp)
+set(vpm_poisson_sources ${CMAKE_CURRENT_SOURCE_DIR}/green.cpp ${CMAKE_CURRENT_SOURCE_DIR}/poisson.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/poisson_green.cpp)
 file(GLOB vpm_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM vpm_sources ${vpm_poisson_sources})
 flapsim_module(vpm_poisson SOURCES ${vpm_poisson_sources}

@@ -23,15 +23,16 @@
 #include <mutex>
 
 #include "flapsim/core/error.hpp"
-#include "flapsim/vpm/green.hpp"
+#include "flapsim/vpm/poisson_impl.hpp"
 
 namespace flapsim::vpm {
-namespace {
 
 std::mutex& fftw_mutex() {  // the FFTW planner is not re-entrant
   static std::mutex m;
   return m;
 }
+
+namespace {
 
 void init_fftw_threads() {
   static std::once_flag once;
@@ -40,24 +41,6 @@ void init_fftw_threads() {
     fftw_make_planner_thread_safe();
   });
 }
-
-struct Plans {
-  // x pass (r2c/c2r), one line: from the thread's scratch (M0 reals) into the buffer and back.
-  fftw_plan fx = nullptr, bx = nullptr;
-  // y pass, per plane and component on blocks of kZChunk kx columns (and the remainder) copied
-  // into the thread's scratch (column l at l * D1, contiguous), transformed into the block
-  // after it (at kZChunk * D1).
-  fftw_plan fy = nullptr, by = nullptr, fy_rem = nullptr, by_rem = nullptr;
-  // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) on a
-  // per-thread scratch (column c of component q at q * kZChunk * D + c * D, contiguous) with
-  // single-threaded plans, so that forward z, the multiply and backward z stay in cache; out of
-  // place into the chunk after it and back (Estimate's out-of-place plans are 1.5x faster at
-  // M2 = 96 or 256, as fast at 64).
-  fftw_plan zf = nullptr, zb = nullptr, zf_rem = nullptr, zb_rem = nullptr;
-};
-
-// Columns per z chunk: 3 x 3 x 16 x 260 x 16 B = 600 KB of scratch per thread at n = 128 (L2).
-constexpr int kZChunk = 16;
 
 // Pads a stride of m complex values off a multiple of 4 KiB (cache-set aliasing, see the ctor).
 std::size_t unaliased(std::size_t m) { return (m * sizeof(fftw_complex)) % 4096 < 256 ? m + 4 : m; }
@@ -117,52 +100,6 @@ const char* to_string(GreenKernel k) {
   static const char* const names[] = {"Hej2", "Hej4", "Hej6", "Hej8"};
   return names[static_cast<int>(k)];
 }
-
-struct PoissonSolver::Impl {
-  Grid grid;
-  PoissonOptions opt;
-  int nthreads = 1;
-  std::array<int, 3> n{}, M{}, F{};
-  std::array<bool, 3> unb{};
-  std::size_t X = 0, ncplx = 0;  // complex length along x; complex values per component
-  std::size_t P = 0;   // stride between z-planes (complex values): X * M1 + padding (see ctor)
-  std::size_t D = 0;   // stride between the scratch columns of the z pass: M2 + padding
-  std::size_t D1 = 0;  // stride between the scratch columns of the y pass: M1 + padding
-  fftw_complex* buf = nullptr;         // 3 * ncplx
-  std::vector<fftw_complex*> scratch;  // per thread, 3 * kZChunk * D
-  // Folded spectra for the z pass, z fastest: G at zidx(f0, f1, f2), the three grad G spectra
-  // interleaved at 3 * zidx + d, so that a (kx, ky) column reads them as one stream.
-  std::vector<double> Gz, Sz;
-  std::array<std::vector<int>, 3> fold;  // spectral index -> folded index, per axis
-  std::array<std::vector<double>, 3>
-      sgn;       // spectral index -> sign of the wavenumber (0 at 0/Nyquist)
-  Plans p3, p1;  // for 3 components and for 1
-
-  Impl(const Grid& g, const PoissonOptions& o);
-  ~Impl();
-  void build_green();
-  void make_plans(Plans& p, int ncomp, unsigned flags);
-  void forward(const std::vector<double>* const* in, int ncomp, const Plans& p);
-  void backward(std::vector<double>* const* out, int ncomp, const Plans& p);
-  template <class Mul>
-  void z_pass(int ncomp, const Plans& p, const Mul& mul);
-  void y_pass(fftw_complex* b, fftw_complex* t, const Plans& p, bool forward) const;
-  void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
-  // Per-thread scratch (complex values): three z chunks (input, spectrum, output) or two y
-  // blocks (input, output), then the x line (M0 reals), apart so that each pass's zero padding
-  // stays zero through the pass.
-  std::size_t line_offset() const { return std::max(3 * 3 * kZChunk * D, 2 * kZChunk * D1); }
-  std::size_t scratch_size() const { return line_offset() + std::size_t(M[0] + 1) / 2; }
-  double* line_scratch(fftw_complex* t) const {
-    return reinterpret_cast<double*>(t + line_offset());
-  }
-  std::size_t zidx(int f0, int f1, int f2) const {
-    return std::size_t(f2) + std::size_t(F[2]) * (std::size_t(f0) + std::size_t(F[0]) * f1);
-  }
-  std::size_t gidx(int f0, int f1, int f2) const {
-    return std::size_t(f0) + std::size_t(F[0]) * (std::size_t(f1) + std::size_t(F[1]) * f2);
-  }
-};
 
 PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt(o) {
   FLAPSIM_CHECK(g.h > 0.0, "PoissonSolver: grid spacing h must be > 0");
@@ -294,111 +231,6 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
   FLAPSIM_CHECK(p.fx && p.fy && p.zf && p.zb && p.by && p.bx &&
                     (X % kZChunk == 0 || X <= std::size_t(kZChunk) || (p.fy_rem && p.by_rem)),
                 "PoissonSolver: FFTW planning failed");
-}
-
-// Real-space Green's function and its gradient sampled on the folded index space (distance along
-// unbounded axes, wavenumber along periodic ones), then cosine (even) / sine (odd) transforms
-// along the unbounded axes give the folded spectra.
-void PoissonSolver::Impl::build_green() {
-  std::vector<double> G;                 // folded Green's spectrum (scale included), gidx
-  std::array<std::vector<double>, 3> S;  // folded |d/dx_d G| spectra (scale included), gidx
-  const double h = grid.h, eps = opt.eps_over_h * h;
-  const int ord = order(opt.kernel);
-  int du = 0;
-  double weight = 1.0;  // quadrature weight h^du of the convolution along the unbounded axes
-  for (int d = 0; d < 3; ++d)
-    if (unb[d]) {
-      ++du;
-      weight *= h;
-    }
-  const double scale = weight / (double(M[0]) * M[1] * M[2]);
-  const std::size_t nf = std::size_t(F[0]) * F[1] * F[2];
-  G.assign(nf, 0.0);
-  const bool grad_kernel = opt.curl == CurlMethod::GreenGradient;
-  for (int d = 0; d < 3; ++d) S[d].assign(grad_kernel && unb[d] ? nf : 0, 0.0);
-  auto kap = [&](int d, int f) { return 2.0 * kPi * f / (n[d] * h); };  // periodic wavenumber
-#pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (int f2 = 0; f2 < F[2]; ++f2)
-    for (int f1 = 0; f1 < F[1]; ++f1)
-      for (int f0 = 0; f0 < F[0]; ++f0) {
-        const int f[3] = {f0, f1, f2};
-        double xs[3] = {0, 0, 0}, r2 = 0.0, k2 = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          if (unb[d]) {
-            xs[d] = f[d] * h;
-            r2 += xs[d] * xs[d];
-          } else {
-            k2 += kap(d, f[d]) * kap(d, f[d]);
-          }
-        }
-        const double r = std::sqrt(r2);
-        const GreenSample gs = regularised_green(du, r, std::sqrt(k2), eps, ord);
-        const std::size_t id = gidx(f0, f1, f2);
-        G[id] = gs.g * scale;
-        for (int d = 0; d < 3; ++d)
-          if (!S[d].empty()) S[d][id] = r > 0.0 ? xs[d] / r * gs.dg_dr * scale : 0.0;
-      }
-  // Transforms along the unbounded axes: REDFT00 (length M/2+1) is the DFT of the even extension
-  // of length M; RODFT00 on entries 1..M/2-1 that of the odd one (F_m = -i Y_{m-1}).
-  const std::array<int, 3> stride{1, F[0], F[0] * F[1]};
-  auto transform = [&](std::vector<double>& a, int axis, bool odd) {
-    int o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
-    fftw_iodim dim{odd ? F[axis] - 2 : F[axis], stride[axis], stride[axis]};
-    fftw_iodim hm[2] = {{F[o1], stride[o1], stride[o1]}, {F[o2], stride[o2], stride[o2]}};
-    if (dim.n < 1) return;
-    fftw_r2r_kind kind = odd ? FFTW_RODFT00 : FFTW_REDFT00;
-    double* p = a.data() + (odd ? stride[axis] : 0);
-    fftw_plan plan;
-    {
-      std::lock_guard<std::mutex> lock(fftw_mutex());
-      fftw_plan_with_nthreads(1);
-      plan = fftw_plan_guru_r2r(1, &dim, 2, hm, p, p, &kind, FFTW_ESTIMATE);
-    }
-    FLAPSIM_CHECK(plan, "PoissonSolver: FFTW r2r planning failed");
-    fftw_execute(plan);
-    {
-      std::lock_guard<std::mutex> lock(fftw_mutex());
-      fftw_destroy_plan(plan);
-    }
-  };
-  for (int d = 0; d < 3; ++d)
-    if (unb[d]) transform(G, d, false);
-  for (int c = 0; c < 3; ++c) {
-    if (S[c].empty()) continue;
-    for (int d = 0; d < 3; ++d)
-      if (unb[d]) transform(S[c], d, d == c);
-    // F = i sgn(m) S with S = -Y; the folded entries m = 0 and m = M/2 are zero (odd).
-    for (double& v : S[c]) v = -v;
-    for (int f2 = 0; f2 < F[2]; ++f2)
-      for (int f1 = 0; f1 < F[1]; ++f1)
-        for (int f0 = 0; f0 < F[0]; ++f0) {
-          const int f[3] = {f0, f1, f2};
-          if (f[c] == 0 || f[c] == F[c] - 1) S[c][gidx(f0, f1, f2)] = 0.0;
-        }
-  }
-  // Remaining gradient spectra: i k G along periodic axes (and along all axes for the
-  // Spectral curl), k the wavenumber of the (padded) axis.
-  for (int c = 0; c < 3; ++c) {
-    if (!S[c].empty()) continue;
-    S[c].assign(nf, 0.0);
-    const double dk = 2.0 * kPi / (M[c] * h);
-    for (int f2 = 0; f2 < F[2]; ++f2)
-      for (int f1 = 0; f1 < F[1]; ++f1)
-        for (int f0 = 0; f0 < F[0]; ++f0) {
-          const int f[3] = {f0, f1, f2};
-          const std::size_t id = gidx(f0, f1, f2);
-          S[c][id] = dk * f[c] * G[id];
-        }
-  }
-  Gz.resize(nf);
-  Sz.resize(3 * nf);
-  for (int f2 = 0; f2 < F[2]; ++f2)
-    for (int f1 = 0; f1 < F[1]; ++f1)
-      for (int f0 = 0; f0 < F[0]; ++f0) {
-        const std::size_t id = gidx(f0, f1, f2), iz = zidx(f0, f1, f2);
-        Gz[iz] = G[id];
-        for (int c = 0; c < 3; ++c) Sz[3 * iz + c] = S[c][id];
-      }
 }
 
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
