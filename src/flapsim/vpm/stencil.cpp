@@ -164,6 +164,20 @@ void interior_row(int len, std::size_t row, const VectorField& u, const VectorFi
 #undef FLAPSIM_D
 }
 
+// One D1 difference along a row: out[i] = sum_t k[t] f[i + o[t]] (o: offsets in values) for
+// i < len, summed from 0 in the order t = 0..4 of the general path's apply().
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void row_difference(int len, const double* f, const std::ptrdiff_t* o, const double* k,
+                    double* __restrict out) {
+  const double k0 = k[0], k1 = k[1], k2 = k[2], k3 = k[3], k4 = k[4];
+  const std::ptrdiff_t o0 = o[0], o1 = o[1], o2 = o[2], o3 = o[3], o4 = o[4];
+  for (int i = 0; i < len; ++i)
+    out[i] = ((((0.0 + k0 * f[i + o0]) + k1 * f[i + o1]) + k2 * f[i + o2]) + k3 * f[i + o3]) +
+             k4 * f[i + o4];
+}
+
 }  // namespace
 
 double Stencils::stretching_diffusion(const VectorField& u, const VectorField& omega, double nu,
@@ -268,19 +282,56 @@ double Stencils::stretching_sweep(const VectorField& u, const VectorField& omega
   return std::sqrt(mx);
 }
 
+// D1 tables of the x-row (j, k) for its x-interior 2 <= i <= n0 - 3: per axis the offsets (in
+// values) and weights of node (2, j, k), i.e. plain centred along x, the row's own along y, z.
+void Stencils::row_tables(int j, int k, std::ptrdiff_t (&o)[3][5], double (&w)[3][5]) const {
+  const int ii[3] = {2, j, k};
+  for (int c = 0; c < 3; ++c)
+    for (int t = 0; t < 5; ++t) {
+      o[c][t] = std::ptrdiff_t(ax_[c].off[ii[c]][t]) * std::ptrdiff_t(stride_[c]);
+      w[c][t] = ax_[c].d1[ii[c]][t];
+    }
+}
+
+// Per node as gradient_at; along the x-interior of each row by row_difference (the same sums).
 void Stencils::curl(const VectorField& u, VectorField& w) const {
   const std::size_t N = grid_.size();
   for (auto& c : w.c) c.resize(N);
   const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n2; ++k) {
-    for (int j = 0; j < n1; ++j) {
-      for (int i = 0; i < n0; ++i) {
-        const Mat3 G = gradient_at(u, i, j, k);
-        const std::size_t id = grid_.index(i, j, k);
-        w.c[0][id] = G(2, 1) - G(1, 2);
-        w.c[1][id] = G(0, 2) - G(2, 0);
-        w.c[2][id] = G(1, 0) - G(0, 1);
+  const int len = n0 >= 5 ? n0 - 4 : 0;
+#pragma omp parallel
+  {
+    std::vector<double> da(std::size_t(len) + 1), db(std::size_t(len) + 1);
+#pragma omp for schedule(static)
+    for (int k = 0; k < n2; ++k) {
+      for (int j = 0; j < n1; ++j) {
+        auto node = [&](int i) {
+          const Mat3 G = gradient_at(u, i, j, k);
+          const std::size_t id = grid_.index(i, j, k);
+          w.c[0][id] = G(2, 1) - G(1, 2);
+          w.c[1][id] = G(0, 2) - G(2, 0);
+          w.c[2][id] = G(1, 0) - G(0, 1);
+        };
+        if (len == 0) {
+          for (int i = 0; i < n0; ++i) node(i);
+          continue;
+        }
+        for (int i = 0; i < 2; ++i) node(i);
+        std::ptrdiff_t o[3][5];
+        double kw[3][5];
+        row_tables(j, k, o, kw);
+        const std::size_t b = grid_.index(2, j, k);
+        // w_r = d u_p / d x_q - d u_q' / d x_p' for (p, q), (q', p') = (2, 1), (1, 2); (0, 2),
+        // (2, 0); (1, 0), (0, 1).
+        const int terms[3][4] = {{2, 1, 1, 2}, {0, 2, 2, 0}, {1, 0, 0, 1}};
+        for (int r = 0; r < 3; ++r) {
+          const int* q = terms[r];
+          row_difference(len, u.c[q[0]].data() + b, o[q[1]], kw[q[1]], da.data());
+          row_difference(len, u.c[q[2]].data() + b, o[q[3]], kw[q[3]], db.data());
+          double* out = w.c[r].data() + b;
+          for (int i = 0; i < len; ++i) out[i] = da[i] - db[i];
+        }
+        for (int i = n0 - 2; i < n0; ++i) node(i);
       }
     }
   }
@@ -306,21 +357,42 @@ void Stencils::divergence(const VectorField& w, ScalarField& d) const {
 
 double Stencils::max_divergence(const VectorField& w) const {
   const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+  const int len = n0 >= 5 ? n0 - 4 : 0;
   std::vector<double> slab_max(n2, 0.0);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n2; ++k) {
-    double mx = 0.0;
-    for (int j = 0; j < n1; ++j) {
-      for (int i = 0; i < n0; ++i) {
-        const std::size_t id = grid_.index(i, j, k);
-        const int ii[3] = {i, j, k};
-        double s = 0.0;
-        for (int c = 0; c < 3; ++c)
-          s += apply(w.c[c].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d1[ii[c]]);
-        mx = std::max(mx, std::fabs(s));
+#pragma omp parallel
+  {
+    std::vector<double> d(std::size_t(len) + 1), s(std::size_t(len) + 1);
+#pragma omp for schedule(static)
+    for (int k = 0; k < n2; ++k) {
+      double mx = 0.0;
+      for (int j = 0; j < n1; ++j) {
+        auto node = [&](int i) {
+          const std::size_t id = grid_.index(i, j, k);
+          const int ii[3] = {i, j, k};
+          double sum = 0.0;
+          for (int c = 0; c < 3; ++c)
+            sum += apply(w.c[c].data(), id, stride_[c], ax_[c].off[ii[c]], ax_[c].d1[ii[c]]);
+          mx = std::max(mx, std::fabs(sum));
+        };
+        if (len == 0) {
+          for (int i = 0; i < n0; ++i) node(i);
+          continue;
+        }
+        for (int i = 0; i < 2; ++i) node(i);
+        std::ptrdiff_t o[3][5];
+        double kw[3][5];
+        row_tables(j, k, o, kw);
+        const std::size_t b = grid_.index(2, j, k);
+        std::fill(s.begin(), s.end(), 0.0);  // sum = ((0 + D0 w0) + D1 w1) + D2 w2
+        for (int c = 0; c < 3; ++c) {
+          row_difference(len, w.c[c].data() + b, o[c], kw[c], d.data());
+          for (int i = 0; i < len; ++i) s[i] += d[i];
+        }
+        for (int i = 0; i < len; ++i) mx = std::max(mx, std::fabs(s[i]));
+        for (int i = n0 - 2; i < n0; ++i) node(i);
       }
+      slab_max[k] = mx;
     }
-    slab_max[k] = mx;
   }
   double mx = 0.0;
   for (double v : slab_max) mx = std::max(mx, v);

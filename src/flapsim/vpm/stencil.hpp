@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "flapsim/core/types.hpp"
@@ -63,6 +64,8 @@ class Stencils {
   };
   double stretching_sweep(const VectorField& u, const VectorField& omega, double nu,
                           VectorField* rhs, double* f6) const;
+  /// D1 offsets (in values) and weights of the x-interior of row (j, k), per axis.
+  void row_tables(int j, int k, std::ptrdiff_t (&o)[3][5], double (&w)[3][5]) const;
   Grid grid_;
   std::array<bool, 3> periodic_;
   std::array<Axis, 3> ax_;
