@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/vpm/interp_loops.hpp"
 #include "flapsim/vpm/interp_stencil.hpp"
 
 // The hot particle <-> mesh loops below are compiled twice, for AVX2 and for baseline x86-64

@@ -197,9 +197,13 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     fftw_iodim hm{std::min(kZChunk, x), d1, d1};
     fftw_complex* t = scratch[0];
     fftw_complex* t2 = t + kZChunk * D1;
+    // (forward: the input's zero rows must stay zero, forward() writes them once per thread)
+    const unsigned keep = FFTW_PRESERVE_INPUT;
     auto dft = [&](int sign) {
-      return unbuffered(
-          [&](unsigned f) { return fftw_plan_guru_dft(1, &dim, 1, &hm, t, t2, sign, f); });
+      return unbuffered([&](unsigned f) {
+        return fftw_plan_guru_dft(1, &dim, 1, &hm, t, t2, sign,
+                                  sign == FFTW_FORWARD ? f | keep : f);
+      });
     };
     p.fy = dft(FFTW_FORWARD);
     p.by = dft(FFTW_BACKWARD);
@@ -217,11 +221,13 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     fftw_complex* t = scratch[0];
     fftw_complex* t2 = t + 3 * cs;  // forward t -> t2, multiply in t2, backward t2 -> t3
     fftw_complex* t3 = t + 6 * cs;
-    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags);
+    // (forward keeps its input: z_pass writes the zero planes of t once per thread)
+    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags | FFTW_PRESERVE_INPUT);
     p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t2, t3, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
     if (rem > 0 && columns > kZChunk) {
       hm[0].n = rem;
-      p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags);
+      p.zf_rem =
+          fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags | FFTW_PRESERVE_INPUT);
       p.zb_rem =
           fftw_plan_guru_dft(1, &dim, 2, hm, t2, t3, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
       FLAPSIM_CHECK(p.zf_rem && p.zb_rem, "PoissonSolver: FFTW planning failed");
