@@ -4,10 +4,12 @@
 //
 // Spectral layout (per component, x fastest): X = M0/2+1 complex values along x (r2c), M1 along
 // y, n2 planes along z, where M >= 2n (even) on an unbounded axis and n on a periodic one
-// (poisson.hpp, "Padded length"). The y and z transforms run at stride 1 on a per-thread
-// contiguous copy of a block of columns (FFTW's Estimate plans on strided data copy through small
-// buffers): the padding is zeroed there, so the buffer never holds the padded z planes, and
-// only the lines needed next are copied back. The Green's spectra
+// (poisson.hpp, "Padded length"). Every transform runs out of place through the thread's
+// scratch (Estimate's out-of-place plans are the fast ones): the x line from a zero-padded copy
+// into the buffer; the y and z transforms at stride 1 on a contiguous copy of a block of columns
+// (FFTW's Estimate plans on strided data copy through small buffers), the padding zeroed there
+// once per pass, so the buffer never holds the padded z planes, and only the lines needed next
+// are copied back. The Green's spectra
 // are even (G) or odd along one axis (grad G) in every index, so they are stored "folded":
 // F_d = M_d/2+1 real values per axis, looked up at min(m, M-m) with the sign of m for the odd ones.
 #include "flapsim/vpm/poisson.hpp"

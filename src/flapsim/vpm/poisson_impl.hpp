@@ -20,7 +20,8 @@ namespace flapsim::vpm {
 std::mutex& fftw_mutex();
 
 struct Plans {
-  // x pass (r2c/c2r), one line: from the thread's scratch (M0 reals) into the buffer and back.
+  // x pass (r2c/c2r), one line: from the thread's line scratch (M0 reals) into the buffer and
+  // back.
   fftw_plan fx = nullptr, bx = nullptr;
   // y pass, per plane and component on blocks of kZChunk kx columns (and the remainder) copied
   // into the thread's scratch (column l at l * D1, contiguous), transformed into the block
@@ -29,8 +30,8 @@ struct Plans {
   // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) on a
   // per-thread scratch (column c of component q at q * kZChunk * D + c * D, contiguous) with
   // single-threaded plans, so that forward z, the multiply and backward z stay in cache; out of
-  // place into the chunk after it and back (Estimate's out-of-place plans are 1.5x faster at
-  // M2 = 96 or 256, as fast at 64).
+  // place, forward into the second chunk, backward into the third (Estimate's out-of-place
+  // plans are 1.5x faster at M2 = 96 or 256, as fast at 64).
   fftw_plan zf = nullptr, zb = nullptr, zf_rem = nullptr, zb_rem = nullptr;
 };
 
