@@ -4,10 +4,12 @@
 //
 // Spectral layout (per component, x fastest): X = M0/2+1 complex values along x (r2c), M1 along
 // y, n2 planes along z, where M >= 2n (even) on an unbounded axis and n on a periodic one
-// (poisson.hpp, "Padded length"). The y and z transforms run at stride 1 on a per-thread
-// contiguous copy of a block of columns (FFTW's Estimate plans on strided data copy through small
-// buffers): the padding is zeroed there, so the buffer never holds the padded z planes, and
-// only the lines needed next are copied back. The Green's spectra
+// (poisson.hpp, "Padded length"). Every transform runs out of place through the thread's
+// scratch (Estimate's out-of-place plans are the fast ones): the x line from a zero-padded copy
+// into the buffer; the y and z transforms at stride 1 on a contiguous copy of a block of columns
+// (FFTW's Estimate plans on strided data copy through small buffers), the padding zeroed there
+// once per pass, so the buffer never holds the padded z planes, and only the lines needed next
+// are copied back. The Green's spectra
 // are even (G) or odd along one axis (grad G) in every index, so they are stored "folded":
 // F_d = M_d/2+1 real values per axis, looked up at min(m, M-m) with the sign of m for the odd ones.
 #include "flapsim/vpm/poisson.hpp"
@@ -23,15 +25,16 @@
 #include <mutex>
 
 #include "flapsim/core/error.hpp"
-#include "flapsim/vpm/green.hpp"
+#include "flapsim/vpm/poisson_impl.hpp"
 
 namespace flapsim::vpm {
-namespace {
 
 std::mutex& fftw_mutex() {  // the FFTW planner is not re-entrant
   static std::mutex m;
   return m;
 }
+
+namespace {
 
 void init_fftw_threads() {
   static std::once_flag once;
@@ -41,22 +44,16 @@ void init_fftw_threads() {
   });
 }
 
-struct Plans {
-  fftw_plan fx = nullptr, bx = nullptr;  // x pass (r2c/c2r), in place on the lines of a plane
-  // y pass, per plane and component on blocks of kZChunk kx columns (and the remainder) copied
-  // into the thread's scratch (column l at l * D1, contiguous).
-  fftw_plan fy = nullptr, by = nullptr, fy_rem = nullptr, by_rem = nullptr;
-  // z pass, done per chunk of kZChunk consecutive (kx, ky) columns (and the remainder) on a
-  // per-thread scratch (column c of component q at q * kZChunk * D + c * D, contiguous) with
-  // single-threaded plans, so that forward z, the multiply and backward z stay in cache.
-  fftw_plan zf = nullptr, zb = nullptr, zf_rem = nullptr, zb_rem = nullptr;
-};
-
-// Columns per z chunk: 3 x 16 x 260 x 16 B = 200 KB of scratch per thread at n = 128 (L2).
-constexpr int kZChunk = 16;
-
 // Pads a stride of m complex values off a multiple of 4 KiB (cache-set aliasing, see the ctor).
 std::size_t unaliased(std::size_t m) { return (m * sizeof(fftw_complex)) % 4096 < 256 ? m + 4 : m; }
+
+// True when a plan contains a buffered sub-plan (FFTW's "...-buffered-..." solvers).
+bool uses_buffers(const fftw_plan p) {
+  char* s = fftw_sprint_plan(p);
+  const bool b = s != nullptr && std::strstr(s, "buffered") != nullptr;
+  std::free(s);
+  return b;
+}
 
 // The FFT buffer: 2 MiB aligned and advised as transparent huge pages (Linux), then zeroed by
 // the solver's threads. Touching every page here moves the page faults of the first solve (one
@@ -105,45 +102,6 @@ const char* to_string(GreenKernel k) {
   static const char* const names[] = {"Hej2", "Hej4", "Hej6", "Hej8"};
   return names[static_cast<int>(k)];
 }
-
-struct PoissonSolver::Impl {
-  Grid grid;
-  PoissonOptions opt;
-  int nthreads = 1;
-  std::array<int, 3> n{}, M{}, F{};
-  std::array<bool, 3> unb{};
-  std::size_t X = 0, ncplx = 0;  // complex length along x; complex values per component
-  std::size_t P = 0;   // stride between z-planes (complex values): X * M1 + padding (see ctor)
-  std::size_t D = 0;   // stride between the scratch columns of the z pass: M2 + padding
-  std::size_t D1 = 0;  // stride between the scratch columns of the y pass: M1 + padding
-  fftw_complex* buf = nullptr;         // 3 * ncplx
-  std::vector<fftw_complex*> scratch;  // per thread, 3 * kZChunk * D
-  // Folded spectra for the z pass, z fastest: G at zidx(f0, f1, f2), the three grad G spectra
-  // interleaved at 3 * zidx + d, so that a (kx, ky) column reads them as one stream.
-  std::vector<double> Gz, Sz;
-  std::array<std::vector<int>, 3> fold;  // spectral index -> folded index, per axis
-  std::array<std::vector<double>, 3>
-      sgn;       // spectral index -> sign of the wavenumber (0 at 0/Nyquist)
-  Plans p3, p1;  // for 3 components and for 1
-
-  Impl(const Grid& g, const PoissonOptions& o);
-  ~Impl();
-  void build_green();
-  void make_plans(Plans& p, int ncomp, unsigned flags);
-  void forward(const std::vector<double>* const* in, int ncomp, const Plans& p);
-  void backward(std::vector<double>* const* out, int ncomp, const Plans& p);
-  template <class Mul>
-  void z_pass(int ncomp, const Plans& p, const Mul& mul);
-  void y_pass(fftw_complex* b, fftw_complex* t, const Plans& p, bool forward) const;
-  void multiply_green(int ncomp, double factor);  // w^ *= factor * G, ncomp components
-  std::size_t scratch_size() const { return std::max(3 * kZChunk * D, kZChunk * D1); }
-  std::size_t zidx(int f0, int f1, int f2) const {
-    return std::size_t(f2) + std::size_t(F[2]) * (std::size_t(f0) + std::size_t(F[0]) * f1);
-  }
-  std::size_t gidx(int f0, int f1, int f2) const {
-    return std::size_t(f0) + std::size_t(F[0]) * (std::size_t(f1) + std::size_t(F[1]) * f2);
-  }
-};
 
 PoissonSolver::Impl::Impl(const Grid& g, const PoissonOptions& o) : grid(g), opt(o) {
   FLAPSIM_CHECK(g.h > 0.0, "PoissonSolver: grid spacing h must be > 0");
@@ -203,43 +161,58 @@ PoissonSolver::Impl::~Impl() {
 
 void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
   const int x = int(X), m1 = M[1], m2 = M[2];
-  const int nc = int(ncplx);
-  double* rb = reinterpret_cast<double*>(buf);
   // x and y: one z-plane k < n2 at a time (single-threaded plans executed by the OpenMP threads
-  // on each plane, so copy, x and y transforms of a plane stay in cache). With Estimate, FFTW
-  // picks buffered sub-plans for lengths with factors 5 or 7 (196 = 4 * 49), which allocate
-  // their buffer at every execution; the x and y plans forbid them (a planner restriction, still
-  // deterministic; as fast within the noise on the default run's grid, without those
-  // allocations). The z plans keep them: there FFTW's buffered codelets are the fast ones (128^3).
-  // Lengths FFTW cannot plan without buffering (some odd ones) fall back to the plain flags.
+  // on each plane, so copy, x and y transforms of a plane stay in cache), out of place: a line
+  // (x) or a block of columns (y) goes from the thread's scratch into the buffer or a second
+  // scratch block. For these lengths FFTW's Estimate planner picks much better plans out of
+  // place than in place (196 = 4 * 49: the r2c of a line 1.8x, the 80-point y block 1.3x
+  // faster; the in-place ones approach it only with Measure, whose plans depend on timings).
+  // A plan with a buffered sub-plan (which allocates its buffer at every execution) is
+  // replanned without buffering; the z plans keep them: there FFTW's buffered codelets are the
+  // fast ones (128^3).
   fftw_plan_with_nthreads(1);
-  const unsigned no_buffering = flags & FFTW_ESTIMATE ? FFTW_NO_BUFFERING : 0u;
-  for (const unsigned xy : {flags | no_buffering, flags}) {
-    {  // x: r2c in place on the lines j < n1 of a plane (the others are zero padding)
-      fftw_iodim dim{M[0], 1, 1};
-      fftw_iodim hm[2] = {{n[1], 2 * x, x}, {ncomp, 2 * nc, nc}};
-      p.fx = fftw_plan_guru_dft_r2c(1, &dim, 2, hm, rb, buf, xy);
-      fftw_iodim hb[2] = {{n[1], x, 2 * x}, {ncomp, nc, 2 * nc}};
-      p.bx = fftw_plan_guru_dft_c2r(1, &dim, 2, hb, buf, rb, xy | FFTW_DESTROY_INPUT);
-    }
-    {  // y: blocks of kZChunk kx columns in the scratch (contiguous transforms, stride 1)
-      const int d1 = int(D1), rem = x % kZChunk;
-      fftw_iodim dim{m1, 1, 1};
-      fftw_iodim hm{std::min(kZChunk, x), d1, d1};
-      fftw_complex* t = scratch[0];
-      p.fy = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_FORWARD, xy);
-      p.by = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_BACKWARD, xy);
-      if (rem > 0 && x > kZChunk) {
-        hm.n = rem;
-        p.fy_rem = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_FORWARD, xy);
-        p.by_rem = fftw_plan_guru_dft(1, &dim, 1, &hm, t, t, FFTW_BACKWARD, xy);
+  const bool estimate = (flags & FFTW_ESTIMATE) != 0;
+  auto unbuffered = [&](auto make) {  // make(flags) -> plan
+    fftw_plan q = make(flags);
+    if (q && estimate && uses_buffers(q)) {
+      fftw_plan r = make(flags | FFTW_NO_BUFFERING);
+      if (r) {
+        fftw_destroy_plan(q);
+        q = r;
       }
     }
-    const bool rem_ok = x % kZChunk == 0 || x <= kZChunk || (p.fy_rem && p.by_rem);
-    if ((p.fx && p.bx && p.fy && p.by && rem_ok) || xy == flags) break;
-    for (fftw_plan* q : {&p.fx, &p.bx, &p.fy, &p.by, &p.fy_rem, &p.by_rem}) {
-      if (*q) fftw_destroy_plan(*q);
-      *q = nullptr;
+    return q;
+  };
+  double* line = line_scratch(scratch[0]);  // M0 reals
+  {  // x: r2c of one line (M0 reals, the n0 values then zeros) into the buffer, and back
+    fftw_iodim dim{M[0], 1, 1};
+    fftw_iodim one{1, 1, 1};
+    p.fx = unbuffered(
+        [&](unsigned f) { return fftw_plan_guru_dft_r2c(1, &dim, 1, &one, line, buf, f); });
+    p.bx = unbuffered([&](unsigned f) {
+      return fftw_plan_guru_dft_c2r(1, &dim, 1, &one, buf, line, f | FFTW_DESTROY_INPUT);
+    });
+  }
+  {  // y: blocks of kZChunk kx columns in the scratch (contiguous transforms, stride 1)
+    const int d1 = int(D1), rem = x % kZChunk;
+    fftw_iodim dim{m1, 1, 1};
+    fftw_iodim hm{std::min(kZChunk, x), d1, d1};
+    fftw_complex* t = scratch[0];
+    fftw_complex* t2 = t + kZChunk * D1;
+    // (forward: the input's zero rows must stay zero, forward() writes them once per thread)
+    const unsigned keep = FFTW_PRESERVE_INPUT;
+    auto dft = [&](int sign) {
+      return unbuffered([&](unsigned f) {
+        return fftw_plan_guru_dft(1, &dim, 1, &hm, t, t2, sign,
+                                  sign == FFTW_FORWARD ? f | keep : f);
+      });
+    };
+    p.fy = dft(FFTW_FORWARD);
+    p.by = dft(FFTW_BACKWARD);
+    if (rem > 0 && x > kZChunk) {
+      hm.n = rem;
+      p.fy_rem = dft(FFTW_FORWARD);
+      p.by_rem = dft(FFTW_BACKWARD);
     }
   }
   {  // z: chunks of kZChunk columns in the scratch (contiguous transforms, stride 1)
@@ -248,12 +221,17 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
     const int columns = x * m1, rem = columns % kZChunk;
     fftw_iodim hm[2] = {{std::min(kZChunk, columns), d, d}, {ncomp, cs, cs}};
     fftw_complex* t = scratch[0];
-    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_FORWARD, flags);
-    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_BACKWARD, flags);
+    fftw_complex* t2 = t + 3 * cs;  // forward t -> t2, multiply in t2, backward t2 -> t3
+    fftw_complex* t3 = t + 6 * cs;
+    // (forward keeps its input: z_pass writes the zero planes of t once per thread)
+    p.zf = fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags | FFTW_PRESERVE_INPUT);
+    p.zb = fftw_plan_guru_dft(1, &dim, 2, hm, t2, t3, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
     if (rem > 0 && columns > kZChunk) {
       hm[0].n = rem;
-      p.zf_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_FORWARD, flags);
-      p.zb_rem = fftw_plan_guru_dft(1, &dim, 2, hm, t, t, FFTW_BACKWARD, flags);
+      p.zf_rem =
+          fftw_plan_guru_dft(1, &dim, 2, hm, t, t2, FFTW_FORWARD, flags | FFTW_PRESERVE_INPUT);
+      p.zb_rem =
+          fftw_plan_guru_dft(1, &dim, 2, hm, t2, t3, FFTW_BACKWARD, flags | FFTW_DESTROY_INPUT);
       FLAPSIM_CHECK(p.zf_rem && p.zb_rem, "PoissonSolver: FFTW planning failed");
     }
     fftw_plan_with_nthreads(nthreads);
@@ -263,134 +241,38 @@ void PoissonSolver::Impl::make_plans(Plans& p, int ncomp, unsigned flags) {
                 "PoissonSolver: FFTW planning failed");
 }
 
-// Real-space Green's function and its gradient sampled on the folded index space (distance along
-// unbounded axes, wavenumber along periodic ones), then cosine (even) / sine (odd) transforms
-// along the unbounded axes give the folded spectra.
-void PoissonSolver::Impl::build_green() {
-  std::vector<double> G;                 // folded Green's spectrum (scale included), gidx
-  std::array<std::vector<double>, 3> S;  // folded |d/dx_d G| spectra (scale included), gidx
-  const double h = grid.h, eps = opt.eps_over_h * h;
-  const int ord = order(opt.kernel);
-  int du = 0;
-  double weight = 1.0;  // quadrature weight h^du of the convolution along the unbounded axes
-  for (int d = 0; d < 3; ++d)
-    if (unb[d]) {
-      ++du;
-      weight *= h;
-    }
-  const double scale = weight / (double(M[0]) * M[1] * M[2]);
-  const std::size_t nf = std::size_t(F[0]) * F[1] * F[2];
-  G.assign(nf, 0.0);
-  const bool grad_kernel = opt.curl == CurlMethod::GreenGradient;
-  for (int d = 0; d < 3; ++d) S[d].assign(grad_kernel && unb[d] ? nf : 0, 0.0);
-  auto kap = [&](int d, int f) { return 2.0 * kPi * f / (n[d] * h); };  // periodic wavenumber
-#pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (int f2 = 0; f2 < F[2]; ++f2)
-    for (int f1 = 0; f1 < F[1]; ++f1)
-      for (int f0 = 0; f0 < F[0]; ++f0) {
-        const int f[3] = {f0, f1, f2};
-        double xs[3] = {0, 0, 0}, r2 = 0.0, k2 = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          if (unb[d]) {
-            xs[d] = f[d] * h;
-            r2 += xs[d] * xs[d];
-          } else {
-            k2 += kap(d, f[d]) * kap(d, f[d]);
-          }
-        }
-        const double r = std::sqrt(r2);
-        const GreenSample gs = regularised_green(du, r, std::sqrt(k2), eps, ord);
-        const std::size_t id = gidx(f0, f1, f2);
-        G[id] = gs.g * scale;
-        for (int d = 0; d < 3; ++d)
-          if (!S[d].empty()) S[d][id] = r > 0.0 ? xs[d] / r * gs.dg_dr * scale : 0.0;
-      }
-  // Transforms along the unbounded axes: REDFT00 (length M/2+1) is the DFT of the even extension
-  // of length M; RODFT00 on entries 1..M/2-1 that of the odd one (F_m = -i Y_{m-1}).
-  const std::array<int, 3> stride{1, F[0], F[0] * F[1]};
-  auto transform = [&](std::vector<double>& a, int axis, bool odd) {
-    int o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
-    fftw_iodim dim{odd ? F[axis] - 2 : F[axis], stride[axis], stride[axis]};
-    fftw_iodim hm[2] = {{F[o1], stride[o1], stride[o1]}, {F[o2], stride[o2], stride[o2]}};
-    if (dim.n < 1) return;
-    fftw_r2r_kind kind = odd ? FFTW_RODFT00 : FFTW_REDFT00;
-    double* p = a.data() + (odd ? stride[axis] : 0);
-    fftw_plan plan;
-    {
-      std::lock_guard<std::mutex> lock(fftw_mutex());
-      fftw_plan_with_nthreads(1);
-      plan = fftw_plan_guru_r2r(1, &dim, 2, hm, p, p, &kind, FFTW_ESTIMATE);
-    }
-    FLAPSIM_CHECK(plan, "PoissonSolver: FFTW r2r planning failed");
-    fftw_execute(plan);
-    {
-      std::lock_guard<std::mutex> lock(fftw_mutex());
-      fftw_destroy_plan(plan);
-    }
-  };
-  for (int d = 0; d < 3; ++d)
-    if (unb[d]) transform(G, d, false);
-  for (int c = 0; c < 3; ++c) {
-    if (S[c].empty()) continue;
-    for (int d = 0; d < 3; ++d)
-      if (unb[d]) transform(S[c], d, d == c);
-    // F = i sgn(m) S with S = -Y; the folded entries m = 0 and m = M/2 are zero (odd).
-    for (double& v : S[c]) v = -v;
-    for (int f2 = 0; f2 < F[2]; ++f2)
-      for (int f1 = 0; f1 < F[1]; ++f1)
-        for (int f0 = 0; f0 < F[0]; ++f0) {
-          const int f[3] = {f0, f1, f2};
-          if (f[c] == 0 || f[c] == F[c] - 1) S[c][gidx(f0, f1, f2)] = 0.0;
-        }
-  }
-  // Remaining gradient spectra: i k G along periodic axes (and along all axes for the
-  // Spectral curl), k the wavenumber of the (padded) axis.
-  for (int c = 0; c < 3; ++c) {
-    if (!S[c].empty()) continue;
-    S[c].assign(nf, 0.0);
-    const double dk = 2.0 * kPi / (M[c] * h);
-    for (int f2 = 0; f2 < F[2]; ++f2)
-      for (int f1 = 0; f1 < F[1]; ++f1)
-        for (int f0 = 0; f0 < F[0]; ++f0) {
-          const int f[3] = {f0, f1, f2};
-          const std::size_t id = gidx(f0, f1, f2);
-          S[c][id] = dk * f[c] * G[id];
-        }
-  }
-  Gz.resize(nf);
-  Sz.resize(3 * nf);
-  for (int f2 = 0; f2 < F[2]; ++f2)
-    for (int f1 = 0; f1 < F[1]; ++f1)
-      for (int f0 = 0; f0 < F[0]; ++f0) {
-        const std::size_t id = gidx(f0, f1, f2), iz = zidx(f0, f1, f2);
-        Gz[iz] = G[id];
-        for (int c = 0; c < 3; ++c) Sz[3 * iz + c] = S[c][id];
-      }
-}
-
 void PoissonSolver::Impl::forward(const std::vector<double>* const* in, int ncomp, const Plans& p) {
-  const std::size_t x = X, plane = P;
-#pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (int k = 0; k < n[2]; ++k) {  // (the y and z padding are zeroed in the scratch)
+  const std::size_t x = X, plane = P, n0 = std::size_t(n[0]), m0 = std::size_t(M[0]);
+  const std::size_t n1 = std::size_t(n[1]), m1 = std::size_t(M[1]), d1 = D1;
+#pragma omp parallel num_threads(nthreads)
+  {
+    // The zero padding, once per thread (the transforms read it and leave it as it is): the
+    // line's values n0.. and the rows n1.. of the y pass's input block.
     fftw_complex* t = scratch[omp_get_thread_num()];
-    for (int c = 0; c < ncomp; ++c) {
-      fftw_complex* b = buf + c * ncplx;
-      const double* src = in[c]->data();
-      for (int j = 0; j < n[1]; ++j) {
-        double* line = reinterpret_cast<double*>(b + x * j + plane * k);
-        std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n[0]);
-        std::memset(line + n[0], 0, sizeof(double) * (2 * x - n[0]));
+    double* line = line_scratch(t);  // the n0 values, then zeros up to M0
+    std::memset(line + n0, 0, sizeof(double) * (m0 - n0));
+    if (m1 > n1)
+      for (int l = 0; l < kZChunk; ++l)
+        std::memset(t + l * d1 + n1, 0, sizeof(fftw_complex) * (m1 - n1));
+#pragma omp for schedule(static)
+    for (int k = 0; k < n[2]; ++k) {
+      for (int c = 0; c < ncomp; ++c) {
+        fftw_complex* b = buf + c * ncplx + plane * k;
+        const double* src = in[c]->data();
+        for (int j = 0; j < n[1]; ++j) {
+          std::memcpy(line, src + grid.index(0, j, k), sizeof(double) * n0);
+          fftw_execute_dft_r2c(p.fx, line, b + x * j);
+        }
       }
+      for (int c = 0; c < ncomp; ++c) y_pass(buf + c * ncplx + plane * k, t, p, true);
     }
-    fftw_complex* b = buf + plane * k;
-    fftw_execute_dft_r2c(p.fx, reinterpret_cast<double*>(b), b);
-    for (int c = 0; c < ncomp; ++c) y_pass(b + c * ncplx, t, p, true);
   }
 }
 
 // y transforms of one plane b of one component, kZChunk kx columns at a time through the
-// scratch t: forward reads the rows j < n1 (the others are zero padding, zeroed in t) and writes
-// all M1; backward reads all M1 and writes the rows j < n1 (the only ones the c2r needs).
+// scratch t: forward reads the rows j < n1 (the others are zero padding, zeroed in t by
+// forward()) and writes all M1; backward reads all M1 and writes the rows j < n1 (the only ones
+// the c2r needs).
 void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& p,
                                  bool forward) const {
   const std::size_t x = X, d1 = D1, m1 = M[1];
@@ -403,82 +285,86 @@ void PoissonSolver::Impl::y_pass(fftw_complex* b, fftw_complex* t, const Plans& 
         t[l * d1 + j][0] = b[j * x + x0 + l][0];
         t[l * d1 + j][1] = b[j * x + x0 + l][1];
       }
-    if (rows_in < m1)
-      for (std::size_t l = 0; l < len; ++l)
-        std::memset(t + l * d1 + rows_in, 0, sizeof(fftw_complex) * (m1 - rows_in));
+    fftw_complex* t2 = t + kZChunk * d1;
     if (forward)
-      fftw_execute_dft(full ? p.fy : p.fy_rem, t, t);
+      fftw_execute_dft(full ? p.fy : p.fy_rem, t, t2);
     else
-      fftw_execute_dft(full ? p.by : p.by_rem, t, t);
+      fftw_execute_dft(full ? p.by : p.by_rem, t, t2);
     for (std::size_t j = 0; j < rows_out; ++j)
       for (std::size_t l = 0; l < len; ++l) {
-        b[j * x + x0 + l][0] = t[l * d1 + j][0];
-        b[j * x + x0 + l][1] = t[l * d1 + j][1];
+        b[j * x + x0 + l][0] = t2[l * d1 + j][0];
+        b[j * x + x0 + l][1] = t2[l * d1 + j][1];
       }
   }
 }
 
-// For each chunk of (kx, ky) columns: copy the planes k < n2 into the thread's scratch and zero
-// the padding there, forward z, mul(t, len, i, j) on the chunk (t: the scratch, column c of
-// component q at t + q * kZChunk * D + c * D; i, j: the kx, ky index of each column), backward
-// z, copy the planes k < n2 back. Chunks are independent: static OpenMP schedule, results
-// independent of the thread count.
+// For each chunk of (kx, ky) columns: copy the planes k < n2 into the thread's scratch (its
+// padding planes zeroed once per thread), forward z into the second chunk, mul(t, len, i, j) on
+// it (t: that chunk, column c of component q at t + q * kZChunk * D + c * D; i, j: the kx, ky
+// index of each column), backward z into the third, copy the planes k < n2 back. Chunks are
+// independent: static OpenMP schedule, results independent of the thread count.
 template <class Mul>
 void PoissonSolver::Impl::z_pass(int ncomp, const Plans& p, const Mul& mul) {
   const std::size_t x = X, plane = P, d = D, cs = kZChunk * D, n2 = n[2], m2 = M[2];
   const long columns = long(X * std::size_t(M[1])), chunks = (columns + kZChunk - 1) / kZChunk;
-#pragma omp parallel for schedule(static) num_threads(nthreads)
-  for (long q = 0; q < chunks; ++q) {
+#pragma omp parallel num_threads(nthreads)
+  {
     fftw_complex* t = scratch[omp_get_thread_num()];
-    const std::size_t p0 = std::size_t(q) * kZChunk;
-    const int len = int(std::min<long>(kZChunk, columns - long(p0)));
-    const bool full = len == kZChunk || columns <= kZChunk;
-    int ii[kZChunk], jj[kZChunk];
-    for (int c = 0; c < len; ++c) {
-      ii[c] = int((p0 + c) % x);
-      jj[c] = int((p0 + c) / x);
-    }
-    for (int c = 0; c < ncomp; ++c) {
-      const fftw_complex* b = buf + c * ncplx + p0;
-      fftw_complex* tc = t + c * cs;
-      for (std::size_t k = 0; k < n2; ++k)
-        for (int l = 0; l < len; ++l) {
-          tc[l * d + k][0] = b[plane * k + l][0];
-          tc[l * d + k][1] = b[plane * k + l][1];
-        }
-      if (m2 > n2)
-        for (int l = 0; l < len; ++l)
-          std::memset(tc + l * d + n2, 0, sizeof(fftw_complex) * (m2 - n2));
-    }
-    fftw_execute_dft(full ? p.zf : p.zf_rem, t, t);
-    mul(t, len, ii, jj);
-    fftw_execute_dft(full ? p.zb : p.zb_rem, t, t);
-    for (int c = 0; c < ncomp; ++c) {
-      fftw_complex* b = buf + c * ncplx + p0;
-      const fftw_complex* tc = t + c * cs;
-      for (std::size_t k = 0; k < n2; ++k)
-        for (int l = 0; l < len; ++l) {
-          b[plane * k + l][0] = tc[l * d + k][0];
-          b[plane * k + l][1] = tc[l * d + k][1];
-        }
+    if (m2 > n2)
+      for (int c = 0; c < ncomp; ++c)
+        for (int l = 0; l < kZChunk; ++l)
+          std::memset(t + c * cs + l * d + n2, 0, sizeof(fftw_complex) * (m2 - n2));
+#pragma omp for schedule(static)
+    for (long q = 0; q < chunks; ++q) {
+      const std::size_t p0 = std::size_t(q) * kZChunk;
+      const int len = int(std::min<long>(kZChunk, columns - long(p0)));
+      const bool full = len == kZChunk || columns <= kZChunk;
+      int ii[kZChunk], jj[kZChunk];
+      for (int c = 0; c < len; ++c) {
+        ii[c] = int((p0 + c) % x);
+        jj[c] = int((p0 + c) / x);
+      }
+      for (int c = 0; c < ncomp; ++c) {
+        const fftw_complex* b = buf + c * ncplx + p0;
+        fftw_complex* tc = t + c * cs;
+        for (std::size_t k = 0; k < n2; ++k)
+          for (int l = 0; l < len; ++l) {
+            tc[l * d + k][0] = b[plane * k + l][0];
+            tc[l * d + k][1] = b[plane * k + l][1];
+          }
+      }
+      fftw_complex* t2 = t + 3 * cs;
+      fftw_complex* t3 = t + 6 * cs;
+      fftw_execute_dft(full ? p.zf : p.zf_rem, t, t2);
+      mul(t2, len, ii, jj);
+      fftw_execute_dft(full ? p.zb : p.zb_rem, t2, t3);
+      for (int c = 0; c < ncomp; ++c) {
+        fftw_complex* b = buf + c * ncplx + p0;
+        const fftw_complex* tc = t3 + c * cs;
+        for (std::size_t k = 0; k < n2; ++k)
+          for (int l = 0; l < len; ++l) {
+            b[plane * k + l][0] = tc[l * d + k][0];
+            b[plane * k + l][1] = tc[l * d + k][1];
+          }
+      }
     }
   }
 }
 
 void PoissonSolver::Impl::backward(std::vector<double>* const* out, int ncomp, const Plans& p) {
-  const std::size_t x = X, plane = P;
+  const std::size_t x = X, plane = P, n0 = std::size_t(n[0]);
 #pragma omp parallel for schedule(static) num_threads(nthreads)
   for (int k = 0; k < n[2]; ++k) {
-    fftw_complex* b = buf + plane * k;
     fftw_complex* t = scratch[omp_get_thread_num()];
-    for (int c = 0; c < ncomp; ++c) y_pass(b + c * ncplx, t, p, false);
-    fftw_execute_dft_c2r(p.bx, b, reinterpret_cast<double*>(b));
+    double* line = line_scratch(t);  // M0 values, of which the first n0 are kept
     for (int c = 0; c < ncomp; ++c) {
-      const fftw_complex* bc = buf + c * ncplx;
+      fftw_complex* b = buf + c * ncplx + plane * k;
+      y_pass(b, t, p, false);
       double* dst = out[c]->data();
-      for (int j = 0; j < n[1]; ++j)
-        std::memcpy(dst + grid.index(0, j, k),
-                    reinterpret_cast<const double*>(bc + x * j + plane * k), sizeof(double) * n[0]);
+      for (int j = 0; j < n[1]; ++j) {
+        fftw_execute_dft_c2r(p.bx, b + x * j, line);
+        std::memcpy(dst + grid.index(0, j, k), line, sizeof(double) * n0);
+      }
     }
   }
 }
