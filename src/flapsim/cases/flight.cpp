@@ -251,6 +251,19 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   return out;
 }
 
+bool flew_all(const FlightResult& f, const FlightPlan& plan) {
+  return f.run.status == cp::Status::ok && int(f.periods.size()) == plan.periods;
+}
+
+bool check_flew(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx) {
+  const bool flew = flew_all(f, plan);
+  ctx.result.check("the bird stayed in the domain, upright", flew,
+                   flew ? fmt("%g periods, grid moved %g, %g cells (X, Z)", plan.periods,
+                              f.grid_shift_cells[0], f.grid_shift_cells[2])
+                        : f.run.status_detail);
+  return flew;
+}
+
 cp::PeriodMean mean_of_last(const FlightResult& f, int n, int last) {
   cp::PeriodMean s;
   int c = 0;

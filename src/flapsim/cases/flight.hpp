@@ -73,6 +73,11 @@ coupling::RunSpec flight_run_spec(const scenario::Params& p, const std::string& 
 FlightResult fly(const scenario::Params& p, const coupling::RunSpec& spec, const FlightPlan& plan,
                  scenario::RunContext& ctx);
 
+/// True when the flight flew all plan.periods periods (no tumble, never left the grid).
+bool flew_all(const FlightResult& f, const FlightPlan& plan);
+/// Records the check that the bird stayed in the domain and upright; returns flew_all.
+bool check_flew(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx);
+
 /// Means of the n free periods ending with period `last` (1-based; 0: the last flown).
 coupling::PeriodMean mean_of_last(const FlightResult& f, int n, int last = 0);
 

@@ -91,7 +91,7 @@ void run_power_table(const Params& p, scenario::RunContext& ctx) {
       const FlightResult f = fly(q, spec, plan, ctx);
       Entry e;
       e.stall = model, e.V = V, e.W = f.ref.weight;
-      const bool flew = f.run.status == cp::Status::ok && int(f.periods.size()) == plan.periods;
+      const bool flew = flew_all(f, plan);
       e.mean = mean_of_last(f, nchk);
       double vmax = 0;
       for (int k = 0; flew && k < nchk; ++k) {

@@ -73,11 +73,7 @@ void run_ibis_speed_step(const Params& p, scenario::RunContext& ctx) {
 
   auto& H = ctx.result.headline;
   auto& R = ctx.result;
-  const bool flew = f.run.status == cp::Status::ok && int(f.periods.size()) == plan.periods;
-  R.check("the bird stayed in the domain, upright", flew,
-          flew ? fmt("%g periods, grid moved %g, %g cells (X, Z)", plan.periods,
-                     f.grid_shift_cells[0], f.grid_shift_cells[2])
-               : f.run.status_detail);
+  const bool flew = check_flew(f, plan, ctx);
   if (!flew) return;
   // The trim before the step (the last check_periods periods before t_step), after it (the
   // run's last ones), and the excursions from t_step on.

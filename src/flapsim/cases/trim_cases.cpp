@@ -70,11 +70,7 @@ void run_ibis_trim(const Params& p, scenario::RunContext& ctx) {
 
   auto& H = ctx.result.headline;
   auto& R = ctx.result;
-  const bool flew = f.run.status == cp::Status::ok && int(f.periods.size()) == plan.periods;
-  R.check("the bird stayed in the domain, upright", flew,
-          flew ? fmt("%g periods, grid moved %g, %g cells (X, Z)", plan.periods,
-                     f.grid_shift_cells[0], f.grid_shift_cells[2])
-               : f.run.status_detail);
+  const bool flew = check_flew(f, plan, ctx);
   if (!flew || nchk < 1) return;
   // The last nchk periods, and the pitch nchk periods before the last.
   const double tol_v = p.real("tolerance.velocity");
