@@ -5,4 +5,8 @@ if(TARGET flapsim)
   add_test(NAME app.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh
     $<TARGET_FILE:flapsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(app.interrupt PROPERTIES LABELS unit TIMEOUT 300)
+  # A NaN written into each solver's state stops every kind family with step and quantity.
+  add_test(NAME app.nan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nan_test.sh
+    $<TARGET_FILE:flapsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app.nan PROPERTIES LABELS unit TIMEOUT 300)
 endif()

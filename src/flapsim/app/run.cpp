@@ -2,6 +2,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -95,6 +96,15 @@ RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
     rep.status = "failed", rep.reason = e.what(), rep.exit_code = 2;
   } catch (const RunError& e) {
     rep.status = "failed", rep.reason = e.what(), rep.exit_code = 1;
+    // A solver that does not know the time loop (lines, multibody) reports no step: name the
+    // one being computed, the step after the last one the kind's loop reported.
+    if (e.step() < 0 && progress.started()) {
+      char at[96];
+      std::snprintf(at, sizeof at,
+                    "step %ld (after t = %.6g s): ", std::max(progress.last_step(), 0L) + 1,
+                    progress.last_t());
+      rep.reason = (progress.label().empty() ? "" : progress.label() + " ") + at + rep.reason;
+    }
   } catch (const std::exception& e) {
     rep.status = "failed", rep.reason = std::string("internal error: ") + e.what();
     rep.exit_code = 1;

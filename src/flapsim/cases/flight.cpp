@@ -87,6 +87,9 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
            "body coordinates freed at the release, the others stay locked (x-z-pitch: the "
            "paper's; its freed pitch diverges faster than the period-mean loops act, "
            "docs/control.md \"Pitch\")");
+  s.boolean("control.pitch_compensation", true,
+            "eq. 11: subtract the period-mean pitch from q0_sY (false: the pitch's effect on the "
+            "wings is left to the loops)");
   s.boolean("control.loops", true,
             "close the loops after the release (false: the gait stays that of the release, "
             "the open-loop response)");
@@ -194,6 +197,7 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
         out.model =
             fc::longitudinal_model(S_alloc, q, run.result().mass, out.inertia_Y,
                                    p.real("control.a_translation"), p.real("control.a_pitch"));
+        out.model.compensate_pitch = p.boolean("control.pitch_compensation");
         ctl = std::make_unique<fc::LongitudinalController>(out.model);
         cp::BodyMotion m = plan.hold;
         const std::string& which = p.string("control.free");
@@ -246,6 +250,15 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
              th_max * kRadToDeg});
     out.periods.push_back(fp);
   }
+  // A bird the loops did not hold is a failed run, not a result (its periods stay in the CSV).
+  if (run.result().status != cp::Status::ok) {
+    const int k = int(out.periods.size()) + 1;
+    throw RunError(run.steps_done(), "free flight",
+                   run.result().status_detail + " in period " + std::to_string(k) +
+                       (k > plan.hold_periods ? " (free)" : " (held)") +
+                       ": the loops did not hold the bird; " + plan.series +
+                       ".csv has the periods flown");
+  }
   out.grid_shift_cells = bird.grid_shift_cells();
   out.run = run.finish();
   return out;
@@ -255,12 +268,13 @@ bool flew_all(const FlightResult& f, const FlightPlan& plan) {
   return f.run.status == cp::Status::ok && int(f.periods.size()) == plan.periods;
 }
 
-bool check_flew(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx) {
+bool report_flown(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx) {
+  // (fly() fails the run if the bird left the domain or tumbled: here it flew)
   const bool flew = flew_all(f, plan);
-  ctx.result.check("the bird stayed in the domain, upright", flew,
-                   flew ? fmt("%g periods, grid moved %g, %g cells (X, Z)", plan.periods,
-                              f.grid_shift_cells[0], f.grid_shift_cells[2])
-                        : f.run.status_detail);
+  ctx.result.add_row("periods flown, grid moved",
+                     fmt("%d, %g, %g cells (X, Z)", int(f.periods.size()), f.grid_shift_cells[0],
+                         f.grid_shift_cells[2]),
+                     "the grid follows the bird");
   return flew;
 }
 

@@ -68,15 +68,16 @@ struct FlightResult {
 /// and output of the keys, plan.periods long.
 coupling::RunSpec flight_run_spec(const scenario::Params& p, const std::string& label, int periods);
 
-/// Flies the plan (writes flight.csv, one row per period) and returns what it measured. A bird
-/// that leaves the grid or tumbles ends the flight early (run.status says which).
+/// Flies the plan (writes flight.csv, one row per period) and returns what it measured. Throws
+/// RunError (the run fails, naming the step and period) if the bird leaves the grid or tumbles:
+/// a flight the loops did not hold has no result.
 FlightResult fly(const scenario::Params& p, const coupling::RunSpec& spec, const FlightPlan& plan,
                  scenario::RunContext& ctx);
 
 /// True when the flight flew all plan.periods periods (no tumble, never left the grid).
 bool flew_all(const FlightResult& f, const FlightPlan& plan);
-/// Records the check that the bird stayed in the domain and upright; returns flew_all.
-bool check_flew(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx);
+/// Records the periods flown and how far the grid followed the bird; returns flew_all.
+bool report_flown(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx);
 
 /// Means of the n free periods ending with period `last` (1-based; 0: the last flown).
 coupling::PeriodMean mean_of_last(const FlightResult& f, int n, int last = 0);

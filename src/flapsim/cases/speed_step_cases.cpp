@@ -73,7 +73,7 @@ void run_ibis_speed_step(const Params& p, scenario::RunContext& ctx) {
 
   auto& H = ctx.result.headline;
   auto& R = ctx.result;
-  const bool flew = check_flew(f, plan, ctx);
+  const bool flew = report_flown(f, plan, ctx);
   if (!flew) return;
   // The trim before the step (the last check_periods periods before t_step), after it (the
   // run's last ones), and the excursions from t_step on.

@@ -70,7 +70,7 @@ void run_ibis_trim(const Params& p, scenario::RunContext& ctx) {
 
   auto& H = ctx.result.headline;
   auto& R = ctx.result;
-  const bool flew = check_flew(f, plan, ctx);
+  const bool flew = report_flown(f, plan, ctx);
   if (!flew || nchk < 1) return;
   // The last nchk periods, and the pitch nchk periods before the last.
   const double tol_v = p.real("tolerance.velocity");

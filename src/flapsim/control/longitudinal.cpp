@@ -28,7 +28,9 @@ VecX LongitudinalController::update(const LongitudinalState& reference,
   dF_[0] = z_.update(reference.v_z - measured.v_z, dt_s);
   dF_[1] = x_.update(reference.v_x - measured.v_x, dt_s);
   dF_[2] = theta_.update(reference.theta - measured.theta, dt_s);
-  return model_.q_eq + allocate_gait(model_.S_pinv, dF_, measured.theta, model_.pitch_index);
+  return model_.q_eq + allocate_gait(model_.S_pinv, dF_,
+                                     model_.compensate_pitch ? measured.theta : 0.0,
+                                     model_.pitch_index);
 }
 
 }  // namespace flapsim::control

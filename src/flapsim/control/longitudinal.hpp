@@ -18,7 +18,8 @@ struct LongitudinalModel {
   MatX S_pinv;  ///< its pseudo-inverse (4 x 3)
   VecX q_eq;    ///< equilibrium gait (rad), the linearisation point
   PidGains z, x, theta;
-  int pitch_index = 0;  ///< index of q0_sY in the gait vector
+  int pitch_index = 0;           ///< index of q0_sY in the gait vector
+  bool compensate_pitch = true;  ///< eq. 11's subtraction of theta_bar (false: q = q_eq + S+ dF)
 };
 
 /// Gains by the paper's pole placement: translations with double pole -a_translation (1/s) for

@@ -1,1 +1,1 @@
-flapsim_module(core SOURCES error.cpp DEPS Eigen3::Eigen)
+flapsim_module(core SOURCES error.cpp fault.cpp DEPS Eigen3::Eigen)

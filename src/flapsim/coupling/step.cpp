@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/fault.hpp"
 #include "flapsim/multibody/dynamics.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/vpm/solver.hpp"
@@ -302,6 +303,11 @@ void CoupledBird::load_the_feathers() {
       else
         loads_.add(fr, Vec3::Zero(), g);
     }
+  if (fault::inject("loads")) loads_.points[0].f_I.x() = std::nan("");  // tests (core/fault)
+  for (const mb::PointLoad& l : loads_.points)  // a NaN here would only show in the next state
+    if (!l.f_I.allFinite() || !l.m_I.allFinite())
+      throw RunError(n_, "aerodynamic loads",
+                     "non-finite force or moment on " + m.frames[l.frame].name);
   const Vec3 c = cog();
   for (int f = 0; f < int(m.frames.size()); ++f)
     if (f != b && m.frames[f].mass > 0)

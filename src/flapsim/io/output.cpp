@@ -83,9 +83,12 @@ void Progress::start(const std::string& label, long total_steps) {
   total_ = total_steps;
   t0_ = now_s();
   last_ = -1;
+  last_step_ = -1;
+  started_ = true;
 }
 
 void Progress::update(long step, double t_s) {
+  last_step_ = step, last_t_ = t_s;
   check_interrupt(step, t_s);  // a run stops here, between steps, after SIGINT/SIGTERM
   if (!enabled_) return;
   const double now = now_s();

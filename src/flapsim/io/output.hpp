@@ -59,11 +59,19 @@ class Progress {
   /// Ends the line.
   void finish();
   bool enabled() const { return enabled_; }
+  /// The current phase's label, its last step reported by update (-1: none yet) and its time (s).
+  const std::string& label() const { return label_; }
+  long last_step() const { return last_step_; }
+  bool started() const { return started_; }
+  double last_t() const { return last_t_; }
 
  private:
   bool enabled_;
   std::string label_;
   long total_ = 0;
+  long last_step_ = -1;
+  bool started_ = false;
+  double last_t_ = 0;
   double t0_ = 0, last_ = -1;
   bool open_ = false;
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/fault.hpp"
 #include "flapsim/liftingline/biot_savart.hpp"
 
 namespace flapsim::liftingline {
@@ -121,6 +122,7 @@ StepReport solve_step(std::vector<Line>& lines, const std::vector<std::vector<Ve
   VecX g(N), gkj(N);
   for (std::size_t l = 0; l < lines.size(); ++l)
     for (std::size_t k = 0; k < lines[l].geometry.size(); ++k) g[off[l] + k] = lines[l].gamma[k];
+  if (N > 0 && fault::inject("circulation")) g[0] = std::nan("");  // tests (core/fault.hpp)
   auto velocity = [&](const VecX& gam, std::size_t l, std::size_t k) -> Vec3 {
     const std::size_t q = off[l] + k;
     return u_flow[l][k] + uc.col(q) + A.middleRows<3>(3 * q) * gam;
@@ -136,11 +138,15 @@ StepReport solve_step(std::vector<Line>& lines, const std::vector<std::vector<Ve
         const Section s = section(pt, velocity(gam, l, k) - pt.v, *lines[l].polar, p.nu, false,
                                   lines[l].attachment[k]);
         out[off[l] + k] = s.gamma_kj;
-        res = std::max(res, std::abs(s.gamma_kj - gam[off[l] + k]));
+        const double r = std::abs(s.gamma_kj - gam[off[l] + k]);
+        // (std::max drops a NaN argument: test each point)
+        if (!std::isfinite(r))
+          throw RunError(-1, "lifting-line circulation",
+                         "non-finite circulation at point " + std::to_string(k) + " of line " +
+                             std::to_string(l));
+        res = std::max(res, r);
         scale = std::max(scale, std::abs(s.gamma_kj));
       }
-    if (!std::isfinite(res))
-      throw RunError(-1, "lifting-line circulation", "non-finite circulation");
   };
   // Residual of point q's own equation with its circulation set to gq, the others held.
   auto point_residual = [&](const VecX& gam, std::size_t q, double gq) {

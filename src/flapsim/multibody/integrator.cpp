@@ -5,6 +5,7 @@
 #include <string>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/fault.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 
 namespace flapsim::multibody {
@@ -99,6 +100,7 @@ void Integrator::step_rk4(const Model& m, const PrescribedMotion& motion, const 
   s.t = t0 + dt;
   derivative(m, motion, loads, s, d, k4_);
   y_ = y0_ + (dt / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+  if (y_.size() > 0 && fault::inject("body")) y_[0] = std::nan("");  // tests (core/fault.hpp)
   unpack(m, y_, s);
   for (int a = 0; a < y_.size(); ++a)
     if (!std::isfinite(y_[a]))

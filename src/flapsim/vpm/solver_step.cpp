@@ -9,6 +9,7 @@
 #include <string>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/core/fault.hpp"
 #include "flapsim/vpm/solver_impl.hpp"
 
 namespace flapsim::vpm {
@@ -26,6 +27,7 @@ const Diagnostics& VpmSolver::Impl::step(double dt) {
   ScopedTime st_step(times.step);
   const long this_step = nstep + 1;
   const std::size_t np = p.size();
+  if (np > 0 && fault::inject("particles")) p.alpha[0][0] = std::nan("");  // tests (core/fault)
   for (int c = 0; c < 3; ++c) {  // (the first stage overwrites qx, qa: A_1 = 0)
     qx[c].resize(np);
     qa[c].resize(np);
