@@ -57,6 +57,34 @@ TEST(Pid, PidPitchLoopIsCriticallyDamped) {
   EXPECT_LT(max_err, 2e-3);
 }
 
+// The damped plant m v' = F - c v: the closed loop's slow pole is -a for every c, and with
+// c = 0 the gains are eq. 15's. Simulated like the loops above: the unit step's error e(t)
+// must decay like the slowest pole: e(t) e^{a t} stays within 1 + a t (the double pole without
+// a zero, c = 2 a m, reaches it: e = e^{-at}(1 + a t)); 10 % margin for the discrete hold. A
+// slower pole 0.9 a would exceed it by e^{0.1 a t} = 1.9 at t = 8 s.
+TEST(Pid, DampedPiKeepsTheSlowPoleAtA) {
+  const double a = 0.8, m = 1.2, dt = 1e-4;
+  const auto g0 = fc::pi_damped_gains(a, m, 0.0), gc = fc::pi_critical_gains(a, m);
+  EXPECT_DOUBLE_EQ(g0.kp, gc.kp);
+  EXPECT_DOUBLE_EQ(g0.ki, gc.ki);
+  for (const double c : {0.5, 2 * a * m, 4.5, 10.0}) {
+    const auto g = fc::pi_damped_gains(a, m, c);
+    EXPECT_GE(g.kp, 0.0);
+    // roots of m s^2 + (c + kP) s + kI: the slower one is -a
+    const double B = (c + g.kp) / m, C = g.ki / m, disc = std::max(B * B - 4 * C, 0.0);
+    EXPECT_NEAR(0.5 * (B - std::sqrt(disc)), a, 1e-6 * a) << "c = " << c;
+    fc::Pid pi(g);
+    double v = 0, worst = 0;
+    pi.update(0.0, dt);
+    for (int k = 0; k * dt < 8.0; ++k) {
+      v += (pi.update(1.0 - v, dt) - c * v) / m * dt;
+      worst = std::max(worst, std::abs(1.0 - v) * std::exp(a * (k + 1) * dt));
+    }
+    EXPECT_LT(worst, 1.1 * (1 + a * 8.0)) << "c = " << c;
+  }
+  EXPECT_THROW(fc::pi_damped_gains(a, m, -1.0), std::invalid_argument);
+}
+
 TEST(Pid, IntegralRemovesAConstantDisturbance) {
   // v' = (F + d)/m with d = -0.5 N (a linearisation error): the PI's integral drives the
   // steady-state error to zero (the reason section 4.3 gives for it). After 20/a the

@@ -66,6 +66,9 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
           "q0_sY, A_sY, A_sX, q0_sZ (ibis-identify's S.csv around the start gait)");
   s.real("control.a_translation", 0.8, Schema::positive(), "1/s",
          "double pole of the v_X and v_Z loops (eq. 15; the paper's 1/(5T))");
+  s.real("control.vz_damping", 0.0, {0, 100}, "N s/m",
+         "sink-rate damping -dF_Z/dv_Z given to the v_Z loop's pole placement (0: the paper's "
+         "integrator plant, eq. 14-15; docs/control.md \"Speed step\")");
   s.real("control.a_pitch", 1.3, Schema::positive(), "1/s",
          "triple pole of the pitch loop (eq. 16; the paper's 1/(3T))");
   s.real("control.theta_ref", 0.0, {-45, 45}, "deg", "pitch reference (nose up > 0)");
@@ -194,9 +197,9 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
         // the other three columns.
         MatX S_alloc = S;
         if (p.string("control.allocate") == "hold-A_sY") S_alloc.col(1).setZero();
-        out.model =
-            fc::longitudinal_model(S_alloc, q, run.result().mass, out.inertia_Y,
-                                   p.real("control.a_translation"), p.real("control.a_pitch"));
+        out.model = fc::longitudinal_model(S_alloc, q, run.result().mass, out.inertia_Y,
+                                           p.real("control.a_translation"),
+                                           p.real("control.a_pitch"), p.real("control.vz_damping"));
         out.model.compensate_pitch = p.boolean("control.pitch_compensation");
         ctl = std::make_unique<fc::LongitudinalController>(out.model);
         cp::BodyMotion m = plan.hold;

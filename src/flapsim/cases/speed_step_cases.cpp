@@ -30,6 +30,10 @@ void speed_step_keys(Schema& s) {
   // parameters puts most of it into A_sY, whose thrust reverses past A_sY = 0, outside S's
   // range, and the loops wind up (docs/control.md, "Speed step"); A_sY held, they do not.
   s.set_default("control.allocate", std::string("hold-A_sY"));
+  // After the step the bird climbs while v_Z returns; the climb's own lift loss (4.5 N s/m,
+  // measured in this run at h = 5 cm) damps v_Z, and with the paper's gains the integral then
+  // removes the error at k_I / c = 0.17 1/s instead of a (docs/control.md, "Speed step").
+  s.set_default("control.vz_damping", 4.5);
   s.real("speed.v_start", -1.0, {-5, 5}, "m/s", "reference v_X in the domain before the step");
   s.real("speed.v_end", 1.0, {-5, 5}, "m/s", "reference v_X after the step");
   s.real("speed.t_step", 20.0, Schema::positive(), "s", "start of the ramp");

@@ -7,14 +7,14 @@ namespace flapsim::control {
 
 LongitudinalModel longitudinal_model(const MatX& S, const VecX& q_eq, double mass_kg,
                                      double inertia_kg_m2, double a_translation_per_s,
-                                     double a_pitch_per_s) {
+                                     double a_pitch_per_s, double vz_damping_N_s_per_m) {
   FLAPSIM_CHECK(S.rows() == 3 && S.cols() == q_eq.size(),
                 "longitudinal_model: S must be 3 x (gait size)");
   LongitudinalModel m;
   m.S = S;
   m.S_pinv = pseudo_inverse(S);
   m.q_eq = q_eq;
-  m.z = pi_critical_gains(a_translation_per_s, mass_kg);
+  m.z = pi_damped_gains(a_translation_per_s, mass_kg, vz_damping_N_s_per_m);
   m.x = pi_critical_gains(a_translation_per_s, mass_kg);
   m.theta = pid_critical_gains(a_pitch_per_s, inertia_kg_m2);
   return m;

@@ -23,10 +23,12 @@ struct LongitudinalModel {
 };
 
 /// Gains by the paper's pole placement: translations with double pole -a_translation (1/s) for
-/// mass_kg, pitch with triple pole -a_pitch (1/s) for inertia_kg_m2 about Y.
+/// mass_kg, pitch with triple pole -a_pitch (1/s) for inertia_kg_m2 about Y. vz_damping (N s/m,
+/// >= 0): the sink-rate damping -dF_Z/dv_Z the v_Z loop's plant is given (pi_damped_gains; 0:
+/// the paper's integrator plant, eq. 9).
 LongitudinalModel longitudinal_model(const MatX& S, const VecX& q_eq, double mass_kg,
                                      double inertia_kg_m2, double a_translation_per_s,
-                                     double a_pitch_per_s);
+                                     double a_pitch_per_s, double vz_damping_N_s_per_m = 0.0);
 
 /// Period-averaged state and references: velocities (m/s, frame I) and pitch (rad).
 struct LongitudinalState {

@@ -19,6 +19,12 @@ struct PidGains {
 /// Eq. 14-15: PI gains (N s/m, N/m) for a velocity loop of a body of mass_kg, double pole at
 /// -pole_per_s.
 PidGains pi_critical_gains(double pole_per_s, double mass_kg);
+/// PI gains (N s/m, N/m) for a velocity loop whose plant damps itself, m v' = F - c v (c in
+/// N s/m: e.g. a sinking bird's lift rises with the sink rate). Closed loop
+/// m s^2 + (c + kP) s + kI. With c <= 2 a m the double pole at -a: kP = 2 a m - c, kI = a^2 m
+/// (c = 0: eq. 15). With c > 2 a m the damping alone already exceeds the double pole's: kP = 0
+/// and the poles are -a and -(c/m - a), kI = a (c - a m). The slow pole is -a either way.
+PidGains pi_damped_gains(double pole_per_s, double mass_kg, double damping_N_s_per_m);
 /// Eq. 16: PID gains (N m/rad, N m/(rad s), N m s/rad) for the pitch loop of a body of moment
 /// of inertia inertia_kg_m2 about Y, triple pole at -pole_per_s.
 PidGains pid_critical_gains(double pole_per_s, double inertia_kg_m2);
