@@ -80,6 +80,30 @@ TEST(Resolution, OneSpacingSetsEveryPart) {
   EXPECT_THROW(apply(bad.model, bad.resolution, bad.domain), InputError);
 }
 
+// The default box (|Y| <= 0.85, |Z| <= 0.7 m) in the default domain (0.9, 0.75 m): at h = 5 cm
+// it fits (the domain is unchanged); at 10 cm the grid grows by whole cells so that the box's
+// low face has a node below it (half >= reach + h), exactly what BirdControlVolume checks.
+TEST(Resolution, TheDomainGrowsToHoldTheControlVolumeBox) {
+  const wake::Box box{Vec3(-0.65, -0.85, -0.7), Vec3(0.25, 0.85, 0.7)};
+  const Domain d;
+  const Domain d5 = holding_boxes(d, {box}, 0.05);
+  EXPECT_EQ(d5.half_width, d.half_width);
+  EXPECT_EQ(d5.half_height, d.half_height);
+  const Domain d10 = holding_boxes(d, {box}, 0.1);
+  EXPECT_NEAR(d10.half_width, 1.0, 1e-12);   // 0.85 + 0.1 = 0.95, rounded up to 10 cells
+  EXPECT_NEAR(d10.half_height, 0.8, 1e-12);  // 0.7 + 0.1 = 0.8: whole cells already
+  EXPECT_EQ(d10.front, d.front);
+  for (const double h : {0.05, 0.07, 0.08, 0.1, 0.12, 0.15}) {
+    const Domain g = holding_boxes(d, {box}, h);
+    for (const double half : {g.half_width, g.half_height}) {
+      const double reach = half == g.half_width ? 0.85 : 0.7;
+      // the outward-snapped low face's node index, counted from the grid's first node at -half
+      EXPECT_GE(std::floor((half - reach) / h + 1e-9), 1.0) << "h = " << h;
+    }
+  }
+  EXPECT_EQ(holding_boxes(d, {}, 0.1).half_width, d.half_width);
+}
+
 TEST(RunCoupled, PeriodMeanIsTheMeanOfTheStepsAndEveryStepHasARow) {
   RunSpec s = coarse_spec();
   // Inside the coarse grid with a node to spare (it need not hold the lines whole here).

@@ -375,8 +375,11 @@ coupling::CouplingOptions coupling_from(const Params& p) {
 }
 
 nlohmann::json coupled_plan(const scenario::Params& p, int periods) {
+  const coupling::Resolution r = resolution_from(p);
+  std::vector<wake::Box> boxes;  // the kinds without the wake diagnostics have no box
+  if (p.values().count("wake.cv_box")) boxes = diagnostics_from(p).cv_boxes;
   const coupling::CouplingOptions o =
-      coupling::apply(coupling_from(p), resolution_from(p), domain_from(p));
+      coupling::apply(coupling_from(p), r, coupling::holding_boxes(domain_from(p), boxes, r.h));
   const vpm::MemoryEstimate e = vpm::estimate_memory(o.vpm);
   const long spp = std::lround(1.0 / (o.gait.f * o.dt));
   nlohmann::json j{{"grid", o.vpm.grid.n},          {"nodes", e.nodes},

@@ -1,5 +1,6 @@
 #include "flapsim/coupling/resolution.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -11,6 +12,20 @@ namespace flapsim::coupling {
 
 long steps_per_period(double T, double U0, const Resolution& r) {
   return std::lround(std::ceil(T * U0 / (r.cfl * r.h) - 1e-9));
+}
+
+Domain holding_boxes(const Domain& d, const std::vector<wake::Box>& boxes, double h) {
+  Domain out = d;
+  double* half[2] = {&out.half_width, &out.half_height};
+  for (const wake::Box& b : boxes)
+    for (int a = 1; a < 3; ++a) {
+      // The grid starts at -half: the box's outward-snapped low face needs a node below it,
+      // i.e. half >= reach + h (the high side then has its spare node too). When it must grow,
+      // half becomes a whole number of cells (a node stays on the symmetry plane).
+      const double reach = std::max(std::abs(b.lo[a]), std::abs(b.hi[a]));
+      if (*half[a - 1] < reach + h - 1e-9 * h) *half[a - 1] = std::ceil((reach + h) / h - 1e-9) * h;
+    }
+  return out;
 }
 
 CouplingOptions apply(const CouplingOptions& model, const Resolution& r, const Domain& d) {

@@ -16,7 +16,10 @@
 // zone that removes the wake leaving the domain (vpm/options.hpp).
 #pragma once
 
+#include <vector>
+
 #include "flapsim/coupling/step.hpp"
+#include "flapsim/wake/control_volume.hpp"
 
 namespace flapsim::coupling {
 
@@ -39,6 +42,12 @@ struct Domain {
 
 /// Flow steps per flapping period for the CFL of r (T = 1/f s, U0 m/s).
 long steps_per_period(double T, double U0, const Resolution& r);
+
+/// d with |Y| and |Z| widened, if needed, so that the grid of spacing h (m) holds each box (m,
+/// frame D) with a node to spare beyond its outward-snapped faces (what the control volume
+/// needs, control_volume.hpp). At the default h = 5 cm the default boxes fit and nothing
+/// changes; on coarse grids the grid grows by whole cells instead of refusing the box.
+Domain holding_boxes(const Domain& d, const std::vector<wake::Box>& boxes, double h);
 
 /// model with the grid, dt, substeps, line points and line spacing/core/particle volume of r
 /// and d (see above). Throws InputError if r or d is out of range.
