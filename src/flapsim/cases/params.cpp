@@ -272,8 +272,10 @@ coupling::Resolution resolution_from(const Params& p) {
 void domain_keys(Schema& s) {
   const coupling::Domain d;
   s.real("domain.front", d.front, Schema::positive(), "m", "grid ahead of the body");
-  s.real("domain.half_width", d.half_width, Schema::positive(), "m", "grid half width (Y)");
-  s.real("domain.half_height", d.half_height, Schema::positive(), "m", "grid half height (Z)");
+  s.real("domain.half_width", d.half_width, Schema::positive(), "m",
+         "grid half width (Y); grown by whole cells if the control-volume box needs it");
+  s.real("domain.half_height", d.half_height, Schema::positive(), "m",
+         "grid half height (Z); grown by whole cells if the control-volume box needs it");
   s.real("domain.bird_behind", d.bird_behind, Schema::nonneg(), "m",
          "grid behind the body origin for the bird itself (its lines reach X = -0.33 m)");
   s.real("wake.periods", d.wake_periods, Schema::positive(), "",
