@@ -275,7 +275,7 @@ bool report_flown(const FlightResult& f, const FlightPlan& plan, scenario::RunCo
   // (fly() fails the run if the bird left the domain or tumbled: here it flew)
   const bool flew = flew_all(f, plan);
   ctx.result.add_row("periods flown, grid moved",
-                     fmt("%d, %g, %g cells (X, Z)", int(f.periods.size()), f.grid_shift_cells[0],
+                     fmt("%g, %g, %g cells (X, Z)", double(f.periods.size()), f.grid_shift_cells[0],
                          f.grid_shift_cells[2]),
                      "the grid follows the bird");
   return flew;
@@ -320,7 +320,9 @@ void report_flight(const FlightResult& f, scenario::RunContext& ctx) {
   auto& R = ctx.result;
   R.add_row("bird mass, pitch inertia", fmt("%.4g kg, %.4g kg m^2", f.run.mass, f.inertia_Y),
             "inertia about the CG at the release");
-  R.add_row("gains v_X, v_Z (k_P, k_I)", fmt("%.4g N s/m, %.4g N/m", m.x.kp, m.x.ki), "eq. 15");
+  R.add_row("gains v_X (k_P, k_I)", fmt("%.4g N s/m, %.4g N/m", m.x.kp, m.x.ki), "eq. 15");
+  R.add_row("gains v_Z (k_P, k_I)", fmt("%.4g N s/m, %.4g N/m", m.z.kp, m.z.ki),
+            m.z.kp == m.x.kp && m.z.ki == m.x.ki ? "eq. 15" : "eq. 15 with control.vz_damping");
   R.add_row(
       "gains theta (k_P, k_I, k_D)",
       fmt("%.4g N m/rad, %.4g N m/(rad s), %.4g N m s/rad", m.theta.kp, m.theta.ki, m.theta.kd),
