@@ -16,7 +16,7 @@ packages=(
   # libraries (see ../DESIGN and docs/DEPENDENCIES in README)
   libeigen3-dev libfftw3-dev libfftw3-mpi-dev libopenmpi-dev openmpi-bin
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   # MuJoCo 2.2.2: cross-check of the exported MJCF skeleton (tests/bird/mujoco_test.cpp)
   libmujoco-dev
   # plots (tools/plot.py runs on /usr/bin/python3)

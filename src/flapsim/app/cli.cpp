@@ -44,6 +44,7 @@ Examples:
   flapsim run scenarios/ibis_gait.toml -o out/gait --set gait.f=5 --threads 2
   flapsim run scenarios/validation/vortex-ring.toml --out out/ring --set ring.radius=0.5
   flapsim run out/ring/scenario.resolved.toml --out out/ring-again    # repeat a run exactly
+  flapsim run --resume out                    # continue a stopped run from its last checkpoint
 
 Writes OUT/scenario.resolved.toml first, OUT/summary.json ("status": "running" until the run
 ends, then "ok" or "failed" with the reason), the time series, fields and plots. At the end it
@@ -58,7 +59,15 @@ Exit codes:
   2  bad input (file:line: problem); nothing is run
   130, 143  interrupted by SIGINT (Ctrl-C) or SIGTERM: the run stopped after its current step,
      its outputs hold every step until then, summary.json says "status": "interrupted" with the
-     step and time reached; a second signal ends it at once)";
+     step and time reached; a second signal ends it at once)
+
+Checkpoint and resume (kinds with output.checkpoint_every, e.g. ibis-fixed): every that many
+periods the whole state goes to OUT/checkpoint.bin (replaced atomically: a kill at any moment
+leaves the last one valid; SIGINT/SIGTERM also write one at the step reached). `flapsim run
+--resume OUT` continues from it with the same flapsim and OUT/scenario.resolved.toml, truncates
+the time series and VTK collections back to it and appends: the results are bit-identical to
+a run that was not stopped (same thread count). Another version's or scenario's checkpoint, or
+a damaged one, is refused (exit 2).)";
 
 constexpr const char* kValidateFooter = R"(
 Each case is a scenario kind with a reference (analytic or published) and a tolerance; it runs
@@ -249,7 +258,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   auto* run = app.add_subcommand("run", "run a scenario file into an output folder");
   run->footer(kRunFooter);
-  run->add_option("scenario", file, "scenario file (TOML)")->required();
+  std::string resume_dir;
+  run->add_option("scenario", file, "scenario file (TOML)");
+  run->add_option("--resume", resume_dir,
+                  "continue the run in this output folder from its last checkpoint (its "
+                  "scenario.resolved.toml; no scenario, --set or --out)");
   run->add_option("-o,--out", ropt.out_dir, "output folder (created; files in it are replaced)")
       ->capture_default_str();
   run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
@@ -324,6 +337,19 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       ropt.plots = !no_plots;
+      if (!resume_dir.empty()) {
+        if (!file.empty() || !sets.empty() || run->count("--out") > 0)
+          throw InputError("--resume " + resume_dir,
+                           "a resumed run is the run in that folder: give no scenario file, "
+                           "--set or --out with --resume");
+        ropt.out_dir = resume_dir;
+        ropt.resume = true;
+        file = (std::filesystem::path(resume_dir) / "scenario.resolved.toml").string();
+        if (!std::filesystem::exists(file))
+          throw InputError(file, "no such file: --resume needs the output folder of a run");
+      } else if (file.empty()) {
+        throw InputError("run", "a scenario file is required (or --resume OUT)");
+      }
       return cmd_run(file, sets, ropt);
     }
     if (*val) {

@@ -5,6 +5,7 @@
 // (`validate`) a case failed its checks, 2 bad input ("flapsim: error: <file>:<line>: <what>").
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct RunOptions {
   bool quiet = false;
   bool plots = true;   ///< run tools/plot.py (and the kind's plot scripts) afterwards
   bool quick = false;  ///< validate --quick
+  /// run --resume: out_dir holds an earlier run (its scenario.resolved.toml and checkpoint.bin)
+  /// to continue from its last checkpoint.
+  bool resume = false;
 };
 
 struct RunReport {
@@ -30,6 +34,16 @@ struct RunReport {
   std::string status;  ///< "ok" or "failed"
   std::string reason;  ///< why it failed
 };
+
+/// The hash of a resolved scenario's keys and values (io::scenario_hash of its text without
+/// the comment lines, which name the file it came from): what a checkpoint records.
+std::uint64_t resolved_hash(const std::string& resolved);
+
+/// The checks of `run --resume` before anything is run (InputError if one fails): the kind
+/// writes checkpoints, OUT/checkpoint.bin exists, is sound and was written by this program for
+/// this resolved scenario text.
+void check_resumable(const scenario::Kind& kind, const std::string& resolved,
+                     const std::string& program, const std::string& out_dir);
 
 /// Runs a parsed scenario into opt.out_dir: writes scenario.resolved.toml, summary.json
 /// ("status": "running" at start, "ok" or "failed" at the end), and whatever the kind writes.

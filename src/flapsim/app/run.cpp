@@ -12,6 +12,7 @@
 
 #include "flapsim/app/cli.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/io/checkpoint.hpp"
 #include "flapsim/io/interrupt.hpp"
 #include "flapsim/io/output.hpp"
 
@@ -57,17 +58,54 @@ std::vector<std::string> run_plots(const scenario::Kind& kind, const std::string
 
 }  // namespace
 
+std::uint64_t resolved_hash(const std::string& resolved) {
+  std::string keys;
+  std::size_t a = 0;
+  while (a < resolved.size()) {
+    std::size_t b = resolved.find('\n', a);
+    if (b == std::string::npos) b = resolved.size();
+    if (resolved[a] != '#') keys.append(resolved, a, b - a).push_back('\n');
+    a = b + 1;
+  }
+  return io::scenario_hash(keys);
+}
+
+void check_resumable(const scenario::Kind& kind, const std::string& resolved,
+                     const std::string& program, const std::string& out_dir) {
+  if (!kind.resumable)
+    throw InputError(out_dir + "/scenario.resolved.toml",
+                     "kind '" + kind.name + "' writes no checkpoints: --resume continues only " +
+                         "the kinds that do (flapsim describe KIND: output.checkpoint_every)");
+  const std::string path = (fs::path(out_dir) / "checkpoint.bin").string();
+  if (!fs::exists(path))
+    throw InputError(path,
+                     "no checkpoint: the run stopped before its first one "
+                     "(output.checkpoint_every periods); run it again without --resume");
+  const io::CheckpointReader r = io::CheckpointReader::open(path);
+  if (r.program() != program)
+    throw InputError(path, "written by " + r.program() + ", this is " + program +
+                               ": a run resumes only with the flapsim that started it");
+  if (r.scenario_hash() != resolved_hash(resolved))
+    throw InputError(path, "written for another scenario than " + out_dir +
+                               "/scenario.resolved.toml: a run resumes only with its own");
+}
+
 RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const scenario::Kind& kind = *sc.kind;
   RunReport rep;
   const int threads = resolve_threads(opt.threads);
   omp_set_num_threads(threads);
+  const std::string resolved = scenario::resolved_toml(kind, sc.params);
+  const std::string program = "flapsim " FLAPSIM_VERSION;
+  if (opt.resume) check_resumable(kind, resolved, program, opt.out_dir);
 
   io::Output out(opt.out_dir);
-  {
+  out.set_identity(program, resolved_hash(resolved));
+  out.set_resuming(opt.resume);
+  if (!opt.resume) {  // a resumed run keeps the folder's (the same text, checked above)
     std::ofstream f(out.path("scenario.resolved.toml"));
-    f << scenario::resolved_toml(kind, sc.params);
+    f << resolved;
     if (!f) throw RunError(-1, "I/O", "cannot write " + out.path("scenario.resolved.toml"));
   }
   auto& s = out.summary();

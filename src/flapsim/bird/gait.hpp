@@ -92,12 +92,30 @@ class Gait {
   /// merged into the base values).
   double valid_from() const { return valid_from_; }
 
- private:
   static constexpr int kN = 5;  // q0_sY, A_sY, A_sX, q0_sZ, ω
+  /// A change of target at t (s) by delta (the kN parameters above; rad, rad/s).
   struct Event {
     double t;
     std::array<double, kN> delta;
   };
+  /// What set_target changes (checkpoints): a Gait of the same relations and blend time given
+  /// restore(state()) of another moves exactly like it from then on.
+  struct State {
+    std::array<double, kN> base{};
+    double phi_c0 = 0, phi_c1 = 0;
+    std::vector<Event> events;
+    GaitParams target;
+    double last_event_t = 0, valid_from = 0;
+  };
+  State state() const {
+    return {base_, phi_c0_, phi_c1_, events_, target_, last_event_t_, valid_from_};
+  }
+  void restore(const State& s) {
+    base_ = s.base, phi_c0_ = s.phi_c0, phi_c1_ = s.phi_c1, events_ = s.events;
+    target_ = s.target, last_event_t_ = s.last_event_t, valid_from_ = s.valid_from;
+  }
+
+ private:
   GaitRelations rel_;
   double Tb_;
   std::array<double, kN> base_{};

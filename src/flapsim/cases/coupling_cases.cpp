@@ -38,6 +38,7 @@ void keys(Schema& s) {
   wake_keys(s);
   s.integer("time.periods", 5, {1, 1000}, "flapping periods N");
   output_keys(s, 4, 21, 8);
+  checkpoint_key(s);
   s.boolean("validation.refined_run", true, "also run at h / refine_factor (resolution check)");
   s.real("validation.refine_factor", 1.5, {1.01, 4}, "", "h ratio of the refined run");
   s.real("tolerance.periodic", 0.02, Schema::positive(), "",
@@ -56,6 +57,7 @@ cp::RunSpec spec_from(const Params& p) {
   s.periods = static_cast<int>(p.integer("time.periods"));
   s.diagnostics = diagnostics_from(p);
   s.output = output_from(p);
+  s.output.checkpoint_every = static_cast<int>(p.integer("output.checkpoint_every"));
   s.label = "ibis-fixed h";
   return s;
 }
@@ -285,7 +287,7 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
     cp::RunSpec fine = spec;
     fine.resolution.h = spec.resolution.h / f;
     fine.output.series = "timeseries_refined";
-    fine.output.full = false;  // no VTK, fields, snapshots
+    fine.output.full = false;  // no VTK, fields, snapshots (checkpoint_<series>.bin)
     fine.label = "ibis-fixed h/" + std::to_string(f);
     const cp::RunResult b = cp::run_coupled(fine, ctx.out, ctx.progress);
     M["refined"] = {{"h_m", fine.resolution.h}, {"times", times_json(b)}};
@@ -335,6 +337,7 @@ FLAPSIM_REGISTER_KIND(ibis_fixed, [] {
   k.validation = true;
   keys(k.schema);
   k.run = run_ibis_fixed;
+  k.resumable = true;
   k.plan = [](const Params& p) { return coupled_plan(p, int(p.integer("time.periods"))); };
   k.plot_scripts = std::vector<std::string>({"plot_coupling.py", "render_wake.py"});
   return k;

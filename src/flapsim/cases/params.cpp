@@ -347,6 +347,12 @@ void output_keys(Schema& s, int vtk_every, int field_every, int snapshots) {
   s.integer("output.snapshots", snapshots, {1, 1000}, "wing snapshots over the last period");
 }
 
+void checkpoint_key(Schema& s) {
+  s.integer("output.checkpoint_every", 1, {0, 1000000},
+            "periods between checkpoints (OUT/checkpoint.bin, also after the last period) that "
+            "`flapsim run --resume OUT` continues from; 0: none");
+}
+
 coupling::OutputSpec output_from(const Params& p) {
   coupling::OutputSpec o;
   o.vtk_every = static_cast<int>(p.integer("output.vtk_every"));

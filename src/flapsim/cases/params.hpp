@@ -78,6 +78,9 @@ coupling::DiagnosticsSpec diagnostics_from(const scenario::Params& p);
 
 /// Output cadence with the kind's defaults (field_every < 0: the kind writes no wake fields).
 void output_keys(scenario::Schema& s, int vtk_every, int field_every, int snapshots);
+/// output.checkpoint_every (periods between checkpoints; coupling::OutputSpec), for the kinds
+/// that `flapsim run --resume` continues (scenario::Kind::resumable).
+void checkpoint_key(scenario::Schema& s);
 coupling::OutputSpec output_from(const scenario::Params& p);
 
 /// The coupled model of the bird kinds: bird, gait, flow, polar (the resolution is applied by

@@ -40,13 +40,22 @@ class PeriodAverage {
     form_ = Form::kNone;
   }
 
- private:
   struct Sample {
     double t;  ///< point time, or the end of a held interval
     VecX f;
     double t_begin;  ///< start of a held interval (= t for point samples)
   };
   enum class Form { kNone, kPoint, kHeld };
+  /// The samples in the window (checkpoints): restore(form(), samples()) on an average of the
+  /// same period continues exactly like this one.
+  Form form() const { return form_; }
+  const std::deque<Sample>& samples() const { return samples_; }
+  void restore(Form form, std::deque<Sample> samples) {
+    form_ = form;
+    samples_ = std::move(samples);
+  }
+
+ private:
   double period_;
   Form form_ = Form::kNone;
   std::deque<Sample> samples_;

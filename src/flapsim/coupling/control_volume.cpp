@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/coupling/checkpoint.hpp"
 #include "flapsim/liftingline/solve.hpp"
 #include "flapsim/vpm/interp.hpp"
 #include "flapsim/vpm/poisson.hpp"
@@ -212,6 +213,53 @@ Vec3 profile_drag_force(const std::vector<liftingline::Line>& lines, double rho)
       if (s > 0) f += 0.5 * rho * s * q.chord * r.cd * r.weight * vp;
     }
   return f;
+}
+
+void BirdControlVolume::save(io::CheckpointWriter& w, const std::string& prefix) const {
+  Archive a;
+  auto& m = const_cast<BirdControlVolume&>(*this);  // writing only reads the fields
+  std::size_t n = cv_.size();
+  a(n);
+  for (wake::Box& b : m.boxes_) a(b.lo), a(b.hi);
+  a(m.sub_.origin), a(m.flow_origin_), a(m.moves_), a(m.seconds_), a(m.outside_);
+  for (const auto& cv : cv_) {
+    wake::ControlVolumeForce::History h = cv.history();
+    a(h.n);
+    for (auto& s : h.s) a(s.t), a(s.terms.impulse), a(s.terms.lamb), a(s.terms.surface);
+  }
+  a.save(w, prefix + "control_volume");
+}
+
+void BirdControlVolume::load(const io::CheckpointReader& r, const std::string& prefix) {
+  Archive a(r, prefix + "control_volume");
+  std::size_t n = 0;
+  a(n);
+  if (n != cv_.size()) throw InputError(r.where(), "checkpoint: another number of CV boxes");
+  std::vector<wake::Box> boxes = boxes_;
+  Vec3 origin, flow_origin;
+  int moves = 0;
+  double seconds = 0;
+  long outside = 0;
+  for (wake::Box& b : boxes) a(b.lo), a(b.hi);
+  a(origin), a(flow_origin), a(moves), a(seconds), a(outside);
+  std::vector<wake::ControlVolumeForce::History> hist(n);
+  for (auto& h : hist) {
+    a(h.n);
+    for (auto& s : h.s) a(s.t), a(s.terms.impulse), a(s.terms.lamb), a(s.terms.surface);
+    if (h.n < 0) throw InputError(r.where(), "checkpoint: bad CV record");
+  }
+  a.done();
+  if (origin != sub_.origin) {  // the boxes had moved with the grid (as before_step does)
+    sub_.origin = origin;
+    impl_->interp = std::make_unique<vpm::Interpolator>(
+        sub_, std::array<bool, 3>{false, false, false}, impl_->interp->kernel());
+    cv_.clear();
+    for (const wake::Box& b : boxes) cv_.emplace_back(sub_, b, x_ref_, rho_);
+  }
+  boxes_ = boxes;
+  flow_origin_ = flow_origin;
+  moves_ = moves, seconds_ = seconds, outside_ = outside;
+  for (std::size_t k = 0; k < n; ++k) cv_[k].restore(hist[k]);
 }
 
 }  // namespace flapsim::coupling

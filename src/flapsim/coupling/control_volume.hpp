@@ -29,6 +29,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "flapsim/coupling/step.hpp"
@@ -63,6 +64,11 @@ class BirdControlVolume {
   long particles_outside() const { return outside_; }
   /// Times the boxes moved with the grid.
   int moves() const { return moves_; }
+
+  /// Checkpoint (coupling/checkpoint.hpp): the boxes' impulse records and where they are, as
+  /// blocks under prefix; load on a control volume built for the same bird and boxes.
+  void save(io::CheckpointWriter& w, const std::string& prefix) const;
+  void load(const io::CheckpointReader& r, const std::string& prefix);
 
  private:
   struct Impl;

@@ -1,16 +1,24 @@
 #include "flapsim/coupling/run.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "flapsim/control/period_average.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/coupling/checkpoint.hpp"
 #include "flapsim/coupling/control_volume.hpp"
 #include "flapsim/coupling/run_output.hpp"
+#include "flapsim/io/checkpoint.hpp"
+#include "flapsim/io/interrupt.hpp"
 #include "flapsim/io/output.hpp"
 #include "flapsim/liftingline/line.hpp"
 #include "flapsim/vpm/solver.hpp"
@@ -124,8 +132,39 @@ class CvRecorder {
       sum_.periods.push_back(m);
     }
   }
+  /// Checkpoint: the pending row, the per-period sums and the boxes' records.
+  void save(io::CheckpointWriter& w) const {
+    Archive a;
+    auto& m = const_cast<CvRecorder&>(*this);  // writing only reads the fields
+    m.visit(a);
+    a.save(w, "run/cv_recorder");
+    cv_->save(w, "run/");
+  }
+  void load(const io::CheckpointReader& r) {
+    Archive a(r, "run/cv_recorder");
+    std::vector<VecX> sums = sums_;
+    std::vector<int> counts = counts_;
+    visit(a);
+    a.done();
+    if (sums_.size() != sums.size() || counts_.size() != counts.size())
+      throw InputError(r.where(), "checkpoint: control-volume record of another length");
+    for (const VecX& v : sums_)
+      if (v.size() != 9) throw InputError(r.where(), "checkpoint: bad control-volume sums");
+    if (pending_step_ < 0 || pending_step_ >= long(spp_) * long(sums_.size()))
+      throw InputError(r.where(), "checkpoint: bad control-volume pending row");
+    cv_->load(r, "run/");
+  }
 
  private:
+  void visit(Archive& a) {
+    std::size_t n = sums_.size();
+    a.size(n, 9);
+    sums_.resize(n), counts_.resize(n);
+    for (VecX& v : sums_) a(v);
+    for (int& c : counts_) a(c);
+    a(pending_), a(pending_step_), a(pending_drag_);
+  }
+
   std::unique_ptr<BirdControlVolume> cv_;
   long spp_, nsteps_;
   ControlVolumeSummary& sum_;
@@ -160,6 +199,21 @@ CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progr
   res_.mass = bird_.bird().model.total_mass();
   res_.polar = o_.polar->describe();
   res_.has_cv = !spec.diagnostics.cv_boxes.empty();
+  // Resuming: the checkpoint is read and checked first, and the outputs continue from it.
+  std::optional<io::CheckpointReader> ck;
+  if (out.resuming() && std::filesystem::exists(checkpoint_path())) {
+    ck = io::CheckpointReader::open(checkpoint_path());
+    if (!out.program().empty() && ck->program() != out.program())
+      throw InputError(checkpoint_path(), "written by " + ck->program() + ", this is " +
+                                              out.program() +
+                                              ": a run resumes only with the flapsim that "
+                                              "started it (run it again without --resume)");
+    if (ck->scenario_hash() != out.scenario_hash())
+      throw InputError(checkpoint_path(),
+                       "written for another scenario than this folder's "
+                       "scenario.resolved.toml (run it again without --resume)");
+    out.restore(*ck);
+  }
   if (res_.has_cv)
     cv_ = std::make_unique<CvRecorder>(bird_, spec.diagnostics, spp_, nsteps_, spec.periods,
                                        res_.cv, res_.last);
@@ -172,6 +226,71 @@ CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progr
     frozen_ = std::make_unique<wake::FrozenWake>(bird_.flow().grid(), spec.diagnostics.frozen_x,
                                                  o_.U0 * o_.dt, o_.U0);
   progress.start(spec.label, nsteps_);
+  if (ck) load_checkpoint(*ck);
+}
+
+// ---- checkpoint -----------------------------------------------------------------------------
+
+std::string CoupledRun::checkpoint_path() const {
+  const std::string& s = spec_.output.series;
+  return out_.path(s == "timeseries" ? "checkpoint.bin" : "checkpoint_" + s + ".bin");
+}
+
+void CoupledRun::visit_state(Archive& a) {
+  long spp = spp_, nsteps = nsteps_;
+  a(spp), a(nsteps), a(i_);
+  if (a.reading() && (spp != spp_ || nsteps != nsteps_ || i_ < 0 || i_ > nsteps_))
+    throw InputError("checkpoint", "checkpoint: steps of another run");
+  a(res_.steps), a(res_.S), a(res_.cbar), a(res_.span), a(res_.body_drag);
+  a.list(res_.periods);
+  LastPeriod& l = res_.last;
+  for (auto* v : {&l.t_over_T, &l.FX, &l.FZ, &l.FX_cv, &l.FZ_cv, &l.DX_profile, &l.DZ_profile,
+                  &l.x_cg, &l.z_cg, &l.pitch})
+    a(*v);
+  coupling::visit(a, res_.health);
+  a(res_.frozen_wake_s), a(res_.output_s);
+  coupling::visit(a, period_);
+}
+
+void CoupledRun::write_checkpoint() {
+  const auto t0 = std::chrono::steady_clock::now();
+  io::CheckpointWriter w(out_.program(), out_.scenario_hash());
+  w.i64("run/threads", omp_get_max_threads());
+  Archive a;
+  visit_state(a);
+  a.save(w, "run/scalars");
+  w.str("run/snapshots", snaps_.dump());
+  bird_.save(w, "run/");
+  if (cv_) cv_->save(w);
+  if (frozen_) save(w, "run/frozen/", *frozen_);
+  out_.save(w);
+  w.commit(checkpoint_path());
+  ++res_.checkpoints;
+  res_.checkpoint_bytes = w.size();
+  res_.checkpoint_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
+  const long threads = r.i64_1("run/threads");
+  if (threads != omp_get_max_threads())
+    std::cerr << "flapsim: warning: " << r.where() << ": written with " << threads
+              << " threads, resumed with " << omp_get_max_threads()
+              << ": the results agree to round-off, not bit for bit\n";
+  Archive a(r, "run/scalars");
+  visit_state(a);
+  a.done();
+  try {
+    snaps_ = nlohmann::json::parse(r.str("run/snapshots"));
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(r.where(), "checkpoint: bad wing snapshots");
+  }
+  if (!snaps_.is_array()) throw InputError(r.where(), "checkpoint: bad wing snapshots");
+  bird_.load(r, "run/");
+  if (cv_) cv_->load(r);
+  if (frozen_) load(r, "run/frozen/", *frozen_);
+  res_.resumed_from_step = i_;
+  ended_ = i_ >= nsteps_;
+  progress_.update(i_, i_ * o_.dt);
 }
 
 CoupledRun::~CoupledRun() = default;
@@ -254,10 +373,18 @@ bool CoupledRun::step() {
   if (full && last && (i - (nsteps_ - spp_)) % snap_every_ == 0)
     snaps_.push_back(wing_snapshot(bird_, tT));
   res_.output_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_io).count();
-  progress_.update(i + 1, r.t + o_.dt);
   i_ = i + 1;
   res_.steps = i_;
   if (i_ >= nsteps_) ended_ = true;
+  const int every = spec_.output.checkpoint_every;
+  if (every > 0 && i_ % spp_ == 0 && ((i_ / spp_) % every == 0 || i_ >= nsteps_))
+    write_checkpoint();
+  try {
+    progress_.update(i_, r.t + o_.dt);
+  } catch (const io::Interrupted&) {  // SIGINT/SIGTERM: a checkpoint of the step reached
+    if (every > 0 && i_ % spp_ != 0) write_checkpoint();
+    throw;
+  }
   return true;
 }
 

@@ -38,6 +38,7 @@ namespace flapsim::io {
 class Output;
 class Progress;
 class CsvWriter;
+class CheckpointReader;
 }  // namespace flapsim::io
 namespace flapsim::wake {
 class FrozenWake;
@@ -67,6 +68,9 @@ struct OutputSpec {
   /// field_phases, the nearest steps) of the last period, instead of every field_every and
   /// vtk_every steps (figure 11's instants of a long run).
   int field_phases = 0;
+  /// > 0: a checkpoint every this many periods (and at the end of the last one), from which
+  /// `flapsim run --resume` continues the run bit-identically (CoupledRun, "Checkpoint").
+  int checkpoint_every = 0;
 };
 
 struct RunSpec {
@@ -147,16 +151,32 @@ struct RunResult {
   /// control volume's is cv.seconds.
   double frozen_wake_s = 0, output_s = 0;
   double wall_s = 0;
+  /// Checkpoints written by this process, their total wall time (s) and the last one's size
+  /// (bytes); the step a resumed run continued from (-1: not resumed).
+  int checkpoints = 0;
+  double checkpoint_s = 0;
+  std::size_t checkpoint_bytes = 0;
+  long resumed_from_step = -1;
 };
 
 class CvRecorder;
+class Archive;
 
 /// The coupled run as an object, for whoever drives it: run_coupled steps it to the end; a
 /// controller runs it period by period, reads each period's means and sets a new gait target
 /// between periods (a C² blend: bird/gait.hpp), all in one flow whose wake carries over.
 /// spec.periods is the run's length (its last period gets the per-step record, line_points.csv
 /// and the wing snapshots); finish() may be called earlier. The state is plain members (the
-/// bird, the recorders, the step index), no statics: what a checkpoint would save.
+/// bird, the recorders, the step index), no statics: what a checkpoint saves.
+///
+/// Checkpoint: with spec.output.checkpoint_every = N > 0, after every N-th period (and the
+/// last) the whole state goes to OUT/checkpoint.bin (checkpoint_<series>.bin for another time
+/// series name; io/checkpoint.hpp: versioned, checksummed, replaced atomically), with the
+/// program and scenario hash of the io::Output. When the Output is resuming
+/// (io::Output::resuming) and that file exists, the constructor reads it (InputError if it is
+/// damaged, or of another flapsim version or scenario), truncates the time series back to it,
+/// restores the VTK collections and the state, and the run continues from its step: the rest
+/// of the run, its outputs and result are those of the run that was not interrupted.
 class CoupledRun {
  public:
   /// Builds the model and opens the outputs. Throws InputError for a bad spec.
@@ -211,6 +231,10 @@ class CoupledRun {
   long i_ = 0;                     // steps done
   bool at_phase(long n) const;     // time index n is one of the last period's field phases
   bool ended_ = false, finished_ = false;
+  std::string checkpoint_path() const;
+  void write_checkpoint();
+  void load_checkpoint(const io::CheckpointReader& r);
+  void visit_state(Archive& a);  // the run's own scalars and records
 };
 
 /// Runs spec.periods periods. Bird leaving the grid or tumbling ends the run early with that

@@ -57,6 +57,10 @@
 namespace flapsim::vpm {
 class VpmSolver;
 }
+namespace flapsim::io {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace flapsim::io
 
 namespace flapsim::coupling {
 
@@ -207,6 +211,14 @@ class CoupledBird {
   Vec3 cog() const;  ///< m, body centre of gravity at the last line solve
   /// The whole bird's centre of gravity (m) and its velocity (m/s), frame D, of kinematics d.
   void bird_cg(const multibody::Data& d, Vec3& x, Vec3& v) const;
+
+  /// Checkpoint (coupling/checkpoint.hpp; step_checkpoint.cpp): save writes, as blocks under
+  /// prefix, everything a step carries over to the next (the multibody state and the last
+  /// kinematics, the gait's transitions, the body's motion, the lines and their previous
+  /// extraction, the flow); load restores it on a bird built from the same options, which
+  /// then steps on bit-identically. Throws InputError if the saved state does not fit.
+  void save(io::CheckpointWriter& w, const std::string& prefix) const;
+  void load(const io::CheckpointReader& r, const std::string& prefix);
 
  private:
   // The stages of step(), in order (see the top of this file).

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/io/checkpoint.hpp"
 #include "flapsim/io/interrupt.hpp"
 
 namespace fs = std::filesystem;
@@ -38,8 +39,72 @@ void Output::write_summary() const {
 CsvWriter& Output::timeseries(std::vector<std::string> columns, const std::string& name) {
   auto& slot = csv_[name];
   FLAPSIM_CHECK(!slot, "time series '" + name + "' opened twice");
-  slot = std::make_unique<CsvWriter>(path(name + ".csv"), std::move(columns));
+  const auto c = continue_csv_.find(name);
+  if (c != continue_csv_.end()) {
+    slot = std::make_unique<CsvWriter>(path(name + ".csv"), std::move(columns), c->second.first,
+                                       c->second.second);
+    continue_csv_.erase(c);
+  } else {
+    slot = std::make_unique<CsvWriter>(path(name + ".csv"), std::move(columns));
+  }
   return *slot;
+}
+
+namespace {
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += x + "\n";
+  return s;
+}
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> v;
+  std::size_t a = 0;
+  for (std::size_t b; (b = s.find('\n', a)) != std::string::npos; a = b + 1)
+    v.push_back(s.substr(a, b - a));
+  return v;
+}
+}  // namespace
+
+void Output::save(CheckpointWriter& w) const {
+  std::vector<std::string> names;
+  for (const auto& [name, csv] : csv_) {
+    names.push_back(name);
+    w.i64("output/csv/" + name, {std::int64_t(csv->rows()), std::int64_t(csv->bytes())});
+  }
+  w.str("output/csv", joined(names));
+  names.clear();
+  for (const auto& [name, c] : pvd_) {
+    names.push_back(name);
+    std::vector<double> t;
+    std::vector<std::int64_t> part;
+    std::vector<std::string> files;
+    for (const auto& e : c->entries())
+      t.push_back(e.time), part.push_back(e.part), files.push_back(e.file);
+    w.f64("output/pvd/" + name + "/t", t);
+    w.i64("output/pvd/" + name + "/part", part);
+    w.str("output/pvd/" + name + "/files", joined(files));
+  }
+  w.str("output/pvd", joined(names));
+}
+
+void Output::restore(const CheckpointReader& r) {
+  for (const std::string& name : lines_of(r.str("output/csv"))) {
+    const std::vector<std::int64_t> v = r.i64("output/csv/" + name);
+    if (v.size() != 2 || v[0] < 0 || v[1] < 0)
+      throw InputError(r.where(), "checkpoint: bad time-series record '" + name + "'");
+    continue_csv_[name] = {std::size_t(v[0]), std::size_t(v[1])};
+  }
+  for (const std::string& name : lines_of(r.str("output/pvd"))) {
+    const std::vector<double> t = r.f64("output/pvd/" + name + "/t");
+    const std::vector<std::int64_t> part = r.i64("output/pvd/" + name + "/part");
+    const std::vector<std::string> files = lines_of(r.str("output/pvd/" + name + "/files"));
+    if (part.size() != t.size() || files.size() != t.size() ||
+        name.find_first_of("/\\") != std::string::npos || name.empty())
+      throw InputError(r.where(), "checkpoint: bad collection record '" + name + "'");
+    std::vector<Collection::Entry> e;
+    for (std::size_t k = 0; k < t.size(); ++k) e.push_back({t[k], int(part[k]), files[k]});
+    pvd_[name] = std::make_unique<Collection>(path("fields/" + name + ".pvd"), std::move(e));
+  }
 }
 
 namespace {

@@ -7,6 +7,7 @@
 // Scenario kinds write through this class only, so every run's folder looks the same.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -18,6 +19,9 @@
 #include "flapsim/io/vtk.hpp"
 
 namespace flapsim::io {
+
+class CheckpointWriter;
+class CheckpointReader;
 
 class Output {
  public:
@@ -39,8 +43,32 @@ class Output {
   /// Absolute path of a file inside the output folder.
   std::string path(const std::string& relative) const;
 
+  // ---- checkpoint and resume (checkpoint.hpp; coupling::CoupledRun writes and reads them) ---
+  /// Who runs into this folder: the program ("flapsim X.Y.Z") and the hash of the resolved
+  /// scenario (scenario_hash), recorded in every checkpoint and checked on resume.
+  void set_identity(std::string program, std::uint64_t scenario_hash) {
+    program_ = std::move(program);
+    hash_ = scenario_hash;
+  }
+  const std::string& program() const { return program_; }
+  std::uint64_t scenario_hash() const { return hash_; }
+  /// The run continues an earlier one in this folder from its checkpoint (flapsim run --resume).
+  void set_resuming(bool r) { resuming_ = r; }
+  bool resuming() const { return resuming_; }
+  /// The open outputs, for a checkpoint: each time series' rows and bytes, each collection's
+  /// entries (blocks under "output/").
+  void save(CheckpointWriter& w) const;
+  /// Call before the run opens its outputs: the time series the checkpoint names continue
+  /// from its rows (the file truncated back to them, then appended), the collections from its
+  /// entries. Throws InputError for a damaged checkpoint or time series.
+  void restore(const CheckpointReader& r);
+
  private:
   std::string dir_;
+  std::string program_;
+  std::uint64_t hash_ = 0;
+  bool resuming_ = false;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> continue_csv_;  // rows, bytes
   nlohmann::json summary_ = nlohmann::json::object();
   std::map<std::string, std::unique_ptr<CsvWriter>> csv_;
   std::map<std::string, std::unique_ptr<Collection>> pvd_;

@@ -175,6 +175,11 @@ void write_vtp(const std::string& path, const PolyData& poly, Precision prec) {
 
 Collection::Collection(std::string pvd_path) : path_(std::move(pvd_path)) { write(); }
 
+Collection::Collection(std::string pvd_path, std::vector<Entry> entries)
+    : path_(std::move(pvd_path)), entries_(std::move(entries)) {
+  write();
+}
+
 void Collection::add(double time, const std::string& relative_file, int part) {
   entries_.push_back({time, part, relative_file});
   write();

@@ -47,16 +47,19 @@ void write_vtp(const std::string& path, const PolyData& poly, Precision prec = P
 /// A .pvd collection: add(time, file relative to the .pvd's folder) rewrites the index.
 class Collection {
  public:
-  explicit Collection(std::string pvd_path);
-  void add(double time, const std::string& relative_file, int part = 0);
-  const std::string& path() const { return path_; }
-
- private:
   struct Entry {
     double time;
     int part;
     std::string file;
   };
+  explicit Collection(std::string pvd_path);
+  /// A collection that continues with these entries (resume; the index is rewritten).
+  Collection(std::string pvd_path, std::vector<Entry> entries);
+  void add(double time, const std::string& relative_file, int part = 0);
+  const std::string& path() const { return path_; }
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
   void write() const;
   std::string path_;
   std::vector<Entry> entries_;

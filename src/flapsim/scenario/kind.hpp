@@ -61,6 +61,9 @@ struct Kind {
   /// flow run: "grid" [n0, n1, n2], "nodes", "h_m", "dt_s", "steps", "memory_estimate_B",
   /// "memory_available_B"). Throws InputError like the run would for input it cannot run.
   std::function<nlohmann::json(const Params&)> plan;
+  /// The kind writes checkpoints (key output.checkpoint_every) that `flapsim run --resume OUT`
+  /// continues from; other kinds refuse --resume.
+  bool resumable = false;
 };
 
 /// Registers a kind; returns true (for use in a static initialiser). Duplicate names abort.

@@ -51,6 +51,28 @@ namespace flapsim::vpm {
 
 enum class Include { WakeOnly, All };
 
+/// Everything of a VpmSolver that a step changes (solver_state.cpp), for checkpoints: a solver
+/// built with the same options and given restore_state(save_state()) of another continues
+/// bit-identically (same threads). The nodal wake vorticity is part of it (after a remeshing
+/// the particles were made from it, and its P2M need not reproduce it to the last bit); its
+/// velocity is solved again from it (the same solve as at the end of a step).
+struct VpmState {
+  Grid grid;  ///< where the grid is (re-centring moves its origin)
+  Particles particles;
+  bool wake_valid = false;  ///< omega_wake holds the current particles' nodal vorticity
+  VectorField omega_wake;   ///< 1/s (empty unless wake_valid)
+  std::size_t n_on_nodes = 0;
+  bool omega_is_prefix = false;
+  std::vector<std::size_t> node_of;
+  bool has_bound = false;
+  VectorField omega_bound;  ///< 1/s (empty unless has_bound)
+  double t = 0;             ///< s
+  long step = 0, cfl_violations = 0;
+  bool diag_valid = false;
+  Diagnostics diag;
+  Vec3 total_dropped = Vec3::Zero(), total_outflow = Vec3::Zero(), total_lost = Vec3::Zero();
+};
+
 class VpmSolver {
  public:
   explicit VpmSolver(const VpmOptions& options);  ///< throws InputError on bad options
@@ -98,6 +120,10 @@ class VpmSolver {
   /// Wall time of the solver's parts since construction.
   const VpmTimes& times() const;
   const Particles& particles() const;
+  /// The solver's evolving state, and its restoration on a solver of the same options (the
+  /// grid's size and spacing must match: InputError otherwise).
+  VpmState save_state() const;
+  void restore_state(const VpmState& s);
   /// Replaces the particles (e.g. restoring a saved state); the caches are invalidated.
   void set_particles(const Particles& p);
   /// Nodal wake vorticity (1/s) of the current state.

@@ -74,11 +74,23 @@ class ControlVolumeForce {
   const std::array<int, 3>& hi_index() const { return hi_; }
   Box snapped_box() const;
 
- private:
+  /// The ring of the last three samples (sample k in slot k mod 3) and the number pushed:
+  /// restore(history()) on a force of the same grid and box continues exactly (checkpoints).
   struct Sample {
     double t;
     ImpulseTerms terms;
   };
+  struct History {
+    std::array<Sample, 3> s;
+    int n = 0;
+  };
+  History history() const { return {{s_[0], s_[1], s_[2]}, n_}; }
+  void restore(const History& h) {
+    for (int i = 0; i < 3; ++i) s_[i] = h.s[i];
+    n_ = h.n;
+  }
+
+ private:
   vpm::Grid grid_;
   std::array<int, 3> lo_{}, hi_{};
   Vec3 x_ref_;

@@ -57,4 +57,16 @@ vpm::VectorField FrozenWake::assemble(double t_s) const {
   return out;
 }
 
+std::size_t FrozenWake::slab_size() const {
+  return std::size_t(i1_ - i0_ + 1) * std::size_t(grid_.n[1]) * std::size_t(grid_.n[2]);
+}
+
+void FrozenWake::restore(std::vector<Snapshot> snaps) {
+  const std::size_t n = slab_size();
+  for (const Snapshot& s : snaps)
+    for (const auto& c : s.slab.c)
+      if (c.size() != n) throw InputError("checkpoint", "frozen wake: slab of another size");
+  snaps_ = std::move(snaps);
+}
+
 }  // namespace flapsim::wake

@@ -28,11 +28,18 @@ class FrozenWake {
   vpm::VectorField assemble(double t_s) const;
   std::size_t snapshots() const { return snaps_.size(); }
 
- private:
   struct Snapshot {
-    double t;
-    vpm::VectorField slab;  // nodes i0..i1 along X, all of Y and Z
+    double t;               ///< s
+    vpm::VectorField slab;  ///< 1/s, nodes i0..i1 along X, all of Y and Z
   };
+  /// The snapshots so far (checkpoints): restore(list()) on a frozen wake of the same grid
+  /// and slab continues exactly; InputError for slabs of another size.
+  const std::vector<Snapshot>& list() const { return snaps_; }
+  void restore(std::vector<Snapshot> snaps);
+  /// Values per component of one slab.
+  std::size_t slab_size() const;
+
+ private:
   vpm::Grid grid_;
   int i0_, i1_;
   double u0_;
