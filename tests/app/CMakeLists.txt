@@ -6,3 +6,10 @@ if(TARGET flapsim)
     $<TARGET_FILE:flapsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(app.interrupt PROPERTIES LABELS unit TIMEOUT 300)
 endif()
+
+# Checkpoint and resume after kill -9 and SIGTERM, bit-identical; refused checkpoints (exit 2).
+if(TARGET flapsim)
+  add_test(NAME app.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh
+    $<TARGET_FILE:flapsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app.resume PROPERTIES LABELS unit TIMEOUT 300)
+endif()

@@ -75,10 +75,16 @@ std::uint64_t scenario_hash(const std::string& text) {
 // ---- writer ---------------------------------------------------------------------------------
 
 CheckpointWriter::CheckpointWriter(std::string program, std::uint64_t hash) {
-  put_bytes(head_, kMagic, 8);
-  put<std::uint32_t>(head_, kCheckpointFormat);
   put_str(head_, program);
   put<std::uint64_t>(head_, hash);
+}
+
+std::vector<char> CheckpointWriter::preamble() const {
+  std::vector<char> p;
+  put_bytes(p, kMagic, 8);
+  put<std::uint32_t>(p, kCheckpointFormat);
+  put<std::uint64_t>(p, std::uint64_t(size()));
+  return p;
 }
 
 void CheckpointWriter::block(const std::string& name, std::uint8_t type, std::uint64_t count,
@@ -105,7 +111,9 @@ void CheckpointWriter::str(const std::string& name, const std::string& s) {
 std::string CheckpointWriter::bytes() const {
   std::vector<char> count;
   put<std::uint64_t>(count, blocks_);
-  std::string out(head_.begin(), head_.end());
+  const std::vector<char> pre = preamble();
+  std::string out(pre.begin(), pre.end());
+  out.append(head_.begin(), head_.end());
   out.append(count.begin(), count.end());
   out.append(buf_.begin(), buf_.end());
   std::vector<char> c;
@@ -118,7 +126,9 @@ void CheckpointWriter::commit(const std::string& path) const {
   const std::string tmp = path + ".tmp";
   std::vector<char> count;
   put<std::uint64_t>(count, blocks_);
-  std::uint32_t c = crc(head_.data(), head_.size());
+  const std::vector<char> pre = preamble();
+  std::uint32_t c = crc(pre.data(), pre.size());
+  c = crc(head_.data(), head_.size(), c);
   c = crc(count.data(), count.size(), c);
   c = crc(buf_.data(), buf_.size(), c);
   std::vector<char> tail;
@@ -126,6 +136,7 @@ void CheckpointWriter::commit(const std::string& path) const {
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw RunError(-1, "I/O", io_error("cannot open", tmp));
   try {
+    write_all(fd, pre.data(), pre.size(), tmp);
     write_all(fd, head_.data(), head_.size(), tmp);
     write_all(fd, count.data(), count.size(), tmp);
     write_all(fd, buf_.data(), buf_.size(), tmp);
@@ -201,6 +212,12 @@ CheckpointReader CheckpointReader::parse(std::string bytes, const std::string& w
   if (r.format_ != kCheckpointFormat)
     r.fail("format version " + std::to_string(r.format_) + ", this flapsim reads version " +
            std::to_string(kCheckpointFormat));
+  const std::uint64_t total = get_u64();
+  if (total != d.size())
+    r.fail(d.size() < total ? "truncated file (" + std::to_string(d.size()) + " of " +
+                                  std::to_string(total) + " bytes)"
+                            : "file longer (" + std::to_string(d.size()) +
+                                  " bytes) than written (" + std::to_string(total) + " bytes)");
   // The checksum covers everything before the last 4 bytes: check it before reading blocks.
   if (d.size() < pos + 4) r.fail("truncated file (" + std::to_string(d.size()) + " bytes)");
   std::uint32_t stored;

@@ -5,6 +5,7 @@
 // Layout (little-endian; the machines flapsim builds for are):
 //   "FLAPSIMC"                      8 bytes, magic
 //   u32 format                      kCheckpointFormat
+//   u64 size                        bytes of the whole file (a truncated file says so)
 //   str program                     "flapsim X.Y.Z" of the writer
 //   u64 scenario_hash               scenario_hash() of the resolved scenario the run ran
 //   u64 blocks                      number of blocks, then per block:
@@ -44,8 +45,8 @@ class CheckpointWriter {
   void i64(const std::string& name, std::int64_t v) { i64(name, std::vector<std::int64_t>{v}); }
   void str(const std::string& name, const std::string& s);
 
-  /// Bytes of the file so far (without the checksum).
-  std::size_t size() const { return buf_.size() + 4; }
+  /// Bytes of the file with the blocks so far.
+  std::size_t size() const { return 8 + 4 + 8 + head_.size() + 8 + buf_.size() + 4; }
   /// Writes the file atomically (see the top of this file). Throws RunError on I/O failure.
   void commit(const std::string& path) const;
   /// The complete file's bytes (for tests and the fuzz seed).
@@ -54,8 +55,9 @@ class CheckpointWriter {
  private:
   void block(const std::string& name, std::uint8_t type, std::uint64_t count, const void* data,
              std::size_t bytes);
-  std::vector<char> head_;  // magic, format, program, hash (the block count follows it)
-  std::vector<char> buf_;   // the blocks
+  std::vector<char> preamble() const;  // magic, format, size
+  std::vector<char> head_;             // program, hash (the block count follows it)
+  std::vector<char> buf_;              // the blocks
   std::uint64_t blocks_ = 0;
   std::map<std::string, bool> names_;
 };
