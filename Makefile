@@ -36,7 +36,7 @@ FUZZ_RUNS ?= 100000
 fuzz:
 	@bash scripts/install-deps.sh fuzz
 	@cmake --preset fuzz > build-configure-fuzz.log 2>&1 || (cat build-configure-fuzz.log; exit 1)
-	@cmake --build --preset fuzz -j $(JOBS) --target scenario_fuzz polar_fuzz
+	@cmake --build --preset fuzz -j $(JOBS) --target scenario_fuzz polar_fuzz checkpoint_fuzz
 	@bash fuzz/run.sh build/fuzz $(FUZZ_RUNS)
 
 bench: build

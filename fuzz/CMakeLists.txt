@@ -6,12 +6,13 @@
 if(NOT TARGET flapsim_cases)
   return()
 endif()
+find_package(ZLIB REQUIRED)  # the checkpoint harness makes mutated files' checksums right
 add_library(flapsim_fuzz_entries OBJECT fuzz_entries.cpp)
-target_link_libraries(flapsim_fuzz_entries PUBLIC flapsim_options flapsim_cases)
+target_link_libraries(flapsim_fuzz_entries PUBLIC flapsim_options flapsim_cases ZLIB::ZLIB)
 target_include_directories(flapsim_fuzz_entries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(FLAPSIM_FUZZ)
-  foreach(h scenario polar)
+  foreach(h scenario polar checkpoint)
     add_executable(${h}_fuzz ${h}_fuzz.cpp)
     target_link_libraries(${h}_fuzz PRIVATE flapsim_fuzz_entries flapsim_cases)
     target_link_options(${h}_fuzz PRIVATE -fsanitize=fuzzer)

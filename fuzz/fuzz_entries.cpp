@@ -1,13 +1,21 @@
 #include "fuzz_entries.hpp"
 
+#include <zlib.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "flapsim/core/error.hpp"
+#include "flapsim/coupling/checkpoint.hpp"
+#include "flapsim/coupling/step.hpp"
+#include "flapsim/io/checkpoint.hpp"
+#include "flapsim/io/output.hpp"
 #include "flapsim/polar/tabulated.hpp"
 #include "flapsim/polar/xfoil_file.hpp"
 #include "flapsim/scenario/parse.hpp"
@@ -92,6 +100,98 @@ void polar_input(const std::uint8_t* data, std::size_t size) {
       if (!std::isfinite(c.cl) || !std::isfinite(c.cd) || !std::isfinite(c.cm))
         bug("non-finite coefficient from a tabulated polar");
     }
+}
+
+namespace {
+
+/// Each value list of r read as each of the coupled run's small objects (Archive visits).
+void read_value_lists(const io::CheckpointReader& r) {
+  using coupling::Archive;
+  for (const std::string& name : r.names()) {
+    if (r.type(name) != 'f') continue;
+    auto each = [&](auto&& read) {
+      try {
+        Archive a(r, name);
+        read(a);
+        a.done();
+      } catch (const InputError&) {
+      }
+    };
+    each([](Archive& a) {
+      std::vector<liftingline::Line> lines;
+      a.list(lines);
+    });
+    each([](Archive& a) {
+      bird::Gait::State g;
+      coupling::visit(a, g);
+      multibody::Loads l;
+      coupling::visit(a, l);
+    });
+    each([](Archive& a) {
+      control::PeriodAverage p(0.25);
+      coupling::visit(a, p);
+      coupling::StepReport sr;
+      coupling::visit(a, sr);
+    });
+    each([](Archive& a) {
+      std::vector<geometry::LiftingLine> l;
+      a.list(l);
+      geometry::WingContour c;
+      coupling::visit(a, c);
+      MatX m;
+      a(m);
+    });
+  }
+}
+
+}  // namespace
+
+void checkpoint_input(const std::uint8_t* data, std::size_t size) {
+  std::string bytes(reinterpret_cast<const char*>(data), size);
+  try {
+    io::CheckpointReader::parse(bytes, "fuzz.bin");  // almost always refused: the checksum
+  } catch (const InputError&) {
+  }
+  // The same bytes with a right size field (offset 12) and checksum (the last 4 bytes).
+  if (bytes.size() < 24) return;
+  const std::uint64_t n = bytes.size();
+  std::memcpy(&bytes[12], &n, 8);
+  const std::uint32_t c = static_cast<std::uint32_t>(
+      crc32(0, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size() - 4)));
+  std::memcpy(&bytes[bytes.size() - 4], &c, 4);
+  std::unique_ptr<io::CheckpointReader> r;
+  try {
+    r = std::make_unique<io::CheckpointReader>(io::CheckpointReader::parse(bytes, "fuzz.bin"));
+  } catch (const InputError&) {
+    return;
+  }
+  for (const std::string& name : r->names()) {
+    const std::size_t k = r->count(name);
+    const char t = r->type(name);
+    const std::size_t got = t == 'f'   ? r->f64(name).size()
+                            : t == 'i' ? r->i64(name).size()
+                                       : r->str(name).size();
+    if (got != k) bug("a block reads back with another count");
+  }
+  read_value_lists(*r);
+  try {
+    coupling::load_vpm(*r, "run/flow/");
+  } catch (const InputError&) {
+  }
+  try {  // the frozen wake of a small grid
+    vpm::Grid g;
+    g.h = 0.1, g.n = {8, 4, 4};
+    wake::FrozenWake f(g, 0.25, 0.1, 15.0);
+    coupling::load(*r, "run/frozen/", f);
+  } catch (const InputError&) {
+  }
+  try {  // the output records, restored into a scratch folder
+    static const std::string dir =
+        (std::filesystem::temp_directory_path() / "flapsim_fuzz_checkpoint").string();
+    io::Output out(dir);
+    out.restore(*r);
+  } catch (const InputError&) {
+  }
 }
 
 }  // namespace flapsim::fuzz

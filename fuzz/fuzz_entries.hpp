@@ -22,6 +22,14 @@ void scenario_input(const std::uint8_t* data, std::size_t size);
 /// finite coefficients at every finite angle and Reynolds number.
 void polar_input(const std::uint8_t* data, std::size_t size);
 
+/// Checkpoint files (io/checkpoint.hpp; coupling/checkpoint.hpp): the bytes as they are (the
+/// checksum refuses nearly all), and again with their size field and checksum made right, so
+/// that the block parser and what reads the blocks see the mutations. An accepted file's every
+/// block reads back with its count; the readers of the coupled run's state (the output
+/// records, the flow, the frozen wake, the small objects' value lists) accept or refuse each
+/// block with an InputError.
+void checkpoint_input(const std::uint8_t* data, std::size_t size);
+
 /// Aborts with "fuzz property failed: <what>" (a finding, not an input error).
 [[noreturn]] void bug(const char* what);
 

@@ -58,3 +58,10 @@ TEST(FuzzRegression, PolarSeedsAndFindings) {
   feed(seeds, flapsim::fuzz::polar_input);
   feed(files({"tests/fuzz/regressions/polar"}, ""), flapsim::fuzz::polar_input);
 }
+
+TEST(FuzzRegression, CheckpointSeedsAndFindings) {
+  const auto seeds = files({"fuzz/seeds/checkpoint"}, "");
+  ASSERT_GE(seeds.size(), 1u);
+  feed(seeds, flapsim::fuzz::checkpoint_input);
+  feed(files({"tests/fuzz/regressions/checkpoint"}, ""), flapsim::fuzz::checkpoint_input);
+}

@@ -258,6 +258,18 @@ const CheckpointReader::Block& CheckpointReader::get(const std::string& name,
   return it->second;
 }
 
+std::vector<std::string> CheckpointReader::names() const {
+  std::vector<std::string> v;
+  for (const auto& [name, b] : blocks_) v.push_back(name);
+  return v;
+}
+
+char CheckpointReader::type(const std::string& name) const {
+  const auto it = blocks_.find(name);
+  if (it == blocks_.end()) fail("no block '" + name + "'");
+  return it->second.type == kF64 ? 'f' : it->second.type == kI64 ? 'i' : 's';
+}
+
 std::size_t CheckpointReader::count(const std::string& name) const {
   const auto it = blocks_.find(name);
   if (it == blocks_.end()) fail("no block '" + name + "'");

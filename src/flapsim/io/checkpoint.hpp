@@ -76,6 +76,10 @@ class CheckpointReader {
   const std::string& where() const { return where_; }
 
   bool has(const std::string& name) const { return blocks_.count(name) > 0; }
+  /// The names of all blocks, sorted.
+  std::vector<std::string> names() const;
+  /// A block's type: 'f' (f64), 'i' (i64) or 's' (bytes). InputError if there is none.
+  char type(const std::string& name) const;
   /// Number of values of a block. Throws InputError if there is no such block.
   std::size_t count(const std::string& name) const;
   std::vector<double> f64(const std::string& name) const;

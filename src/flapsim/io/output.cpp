@@ -98,8 +98,11 @@ void Output::restore(const CheckpointReader& r) {
     const std::vector<double> t = r.f64("output/pvd/" + name + "/t");
     const std::vector<std::int64_t> part = r.i64("output/pvd/" + name + "/part");
     const std::vector<std::string> files = lines_of(r.str("output/pvd/" + name + "/files"));
-    if (part.size() != t.size() || files.size() != t.size() ||
-        name.find_first_of("/\\") != std::string::npos || name.empty())
+    const bool plain_name =
+        !name.empty() && name.find_first_not_of(
+                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                             "0123456789_-") == std::string::npos;
+    if (part.size() != t.size() || files.size() != t.size() || !plain_name)
       throw InputError(r.where(), "checkpoint: bad collection record '" + name + "'");
     std::vector<Collection::Entry> e;
     for (std::size_t k = 0; k < t.size(); ++k) e.push_back({t[k], int(part[k]), files[k]});
