@@ -226,6 +226,10 @@ void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   H["grid_nodes"] = a.grid_nodes;
   M["period_means"] = periods_json(a);
   M["times"] = times_json(a);
+  if (a.checkpoints > 0)
+    M["checkpoint"] = {{"written", a.checkpoints},
+                       {"bytes", a.checkpoint_bytes},
+                       {"write_s_total", a.checkpoint_s}};
   const cp::SolverHealth& hl = a.health;
   M["all_newton_converged"] = hl.all_converged;
   M["newton_unconverged_steps"] = hl.unconverged_steps;

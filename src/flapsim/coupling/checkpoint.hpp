@@ -1,5 +1,5 @@
 // What a checkpoint of a coupled run holds of each object (the file format: io/checkpoint.hpp;
-// the run's save and resume: CoupledRun in run.hpp; docs/outputs.md "Checkpoint and resume").
+// the run's save and resume: CoupledRun in run.hpp; README "Checkpoint and resume").
 //
 // The small state of an object (a line's points, the multibody state, the gait's transitions,
 // a period's samples) is flattened by one visit(Archive&, T&) per type into a list of doubles,

@@ -289,6 +289,7 @@ void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
   if (cv_) cv_->load(r);
   if (frozen_) load(r, "run/frozen/", *frozen_);
   res_.resumed_from_step = i_;
+  out_.summary()["resumed"][spec_.output.series] = {{"from_step", i_}};
   ended_ = i_ >= nsteps_;
   progress_.update(i_, i_ * o_.dt);
 }
@@ -377,12 +378,13 @@ bool CoupledRun::step() {
   res_.steps = i_;
   if (i_ >= nsteps_) ended_ = true;
   const int every = spec_.output.checkpoint_every;
-  if (every > 0 && i_ % spp_ == 0 && ((i_ / spp_) % every == 0 || i_ >= nsteps_))
-    write_checkpoint();
+  const bool checkpoint =
+      every > 0 && i_ % spp_ == 0 && ((i_ / spp_) % every == 0 || i_ >= nsteps_);
+  if (checkpoint) write_checkpoint();
   try {
     progress_.update(i_, r.t + o_.dt);
   } catch (const io::Interrupted&) {  // SIGINT/SIGTERM: a checkpoint of the step reached
-    if (every > 0 && i_ % spp_ != 0) write_checkpoint();
+    if (every > 0 && !checkpoint) write_checkpoint();
     throw;
   }
   return true;

@@ -1,6 +1,6 @@
 // The checkpoint file of a run: named, typed blocks of numbers and text behind a versioned
 // header, closed by a checksum, written so that a kill at any moment leaves the previous file
-// valid (docs/outputs.md, "Checkpoint and resume").
+// valid (README "Checkpoint and resume").
 //
 // Layout (little-endian; the machines flapsim builds for are):
 //   "FLAPSIMC"                      8 bytes, magic
