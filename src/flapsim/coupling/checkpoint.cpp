@@ -204,6 +204,13 @@ void visit(Archive& a, SolverHealth& h) {
   a(h.extraction_attempts), a(h.baseline_switches);
 }
 
+void visit(Archive& a, vpm::VpmTimes& t) {
+  t.for_each([&a](const char*, const vpm::VpmTimes::Part& p) {
+    auto& q = const_cast<vpm::VpmTimes::Part&>(p);  // t itself is not const
+    a(q.s), a(q.calls);
+  });
+}
+
 void visit(Archive& a, StageTimes& t) {
   a(t.gait_multibody), a(t.geometry), a(t.lines), a(t.flow_sample), a(t.circulation);
   a(t.feathers), a(t.multibody_step), a(t.vpm_step);
@@ -233,6 +240,7 @@ void save(io::CheckpointWriter& w, const std::string& prefix, const vpm::VpmStat
   a(m.cfl_violations), a(m.diag_valid);
   visit(a, m.diag);
   a(m.total_dropped), a(m.total_outflow), a(m.total_lost);
+  visit(a, m.times);
   a.save(w, prefix + "scalars");
   const vpm::Particles& p = s.particles;
   for (int c = 0; c < 3; ++c) {
@@ -254,6 +262,7 @@ vpm::VpmState load_vpm(const io::CheckpointReader& r, const std::string& prefix)
   a(s.cfl_violations), a(s.diag_valid);
   visit(a, s.diag);
   a(s.total_dropped), a(s.total_outflow), a(s.total_lost);
+  visit(a, s.times);
   a.done();
   vpm::Particles& p = s.particles;
   for (int c = 0; c < 3; ++c) {

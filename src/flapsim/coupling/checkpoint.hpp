@@ -105,6 +105,7 @@ void visit(Archive& a, control::PeriodAverage& p);
 void visit(Archive& a, vpm::Diagnostics& d);
 /// The numbers of a step's report (not its status text).
 void visit(Archive& a, StepReport& r);
+void visit(Archive& a, vpm::VpmTimes& t);
 void visit(Archive& a, StageTimes& t);
 void visit(Archive& a, PeriodMean& m);
 void visit(Archive& a, SolverHealth& h);

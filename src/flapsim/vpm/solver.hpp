@@ -71,6 +71,7 @@ struct VpmState {
   bool diag_valid = false;
   Diagnostics diag;
   Vec3 total_dropped = Vec3::Zero(), total_outflow = Vec3::Zero(), total_lost = Vec3::Zero();
+  VpmTimes times;  ///< the wall times and calls so far (they continue after a restore)
 };
 
 class VpmSolver {

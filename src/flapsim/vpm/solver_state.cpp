@@ -26,6 +26,7 @@ VpmState VpmSolver::save_state() const {
   s.total_dropped = m.tot_dropped;
   s.total_outflow = m.tot_outflow;
   s.total_lost = m.tot_lost;
+  s.times = m.times;
   return s;
 }
 
@@ -59,7 +60,6 @@ void VpmSolver::restore_state(const VpmState& s) {
   if (s.wake_valid) {
     m.omega_w = s.omega_wake;
     if (m.u_w.c[0].size() != N) m.u_w = make_vector_field(m.opt.grid);
-    ScopedTime st_(m.times.wake_solve);
     m.poisson.velocity(m.omega_w, m.u_w);
   }
   m.has_bound = s.has_bound;
@@ -73,6 +73,7 @@ void VpmSolver::restore_state(const VpmState& s) {
   m.tot_dropped = s.total_dropped;
   m.tot_outflow = s.total_outflow;
   m.tot_lost = s.total_lost;
+  m.times = s.times;  // last: the solve above repeats one the saved times already hold
 }
 
 }  // namespace flapsim::vpm
