@@ -82,29 +82,35 @@ void CoupledBird::save(io::CheckpointWriter& w, const std::string& prefix) const
 }
 
 void CoupledBird::load(const io::CheckpointReader& r, const std::string& prefix) {
-  // Read everything before changing anything: a bad file leaves the bird as it was.
-  BirdState b{body_,
-              body_q0_,
-              body_damping_,
-              body_damping_rate_,
-              body_t0_,
-              gait_.state(),
-              s_,
-              {d_, d_lines_},
-              contour_prev_,
-              loads_,
-              lines_,
-              line_,
-              prev_,
-              baseline_,
-              times_,
-              cog0_,
-              shift_,
-              r_,
-              n_};
-  Archive a(r, prefix + "bird");
-  visit(a, b);
-  a.done();
+  // Read everything before changing anything: a bad file leaves the bird as it was. The
+  // multibody workspaces are read into copies of this bird's (their solver scratch is sized
+  // for its model), so a change of the model's roles reads them again after it.
+  auto read = [&] {
+    BirdState b{body_,
+                body_q0_,
+                body_damping_,
+                body_damping_rate_,
+                body_t0_,
+                gait_.state(),
+                s_,
+                {d_, d_lines_},
+                contour_prev_,
+                loads_,
+                lines_,
+                line_,
+                prev_,
+                baseline_,
+                times_,
+                cog0_,
+                shift_,
+                r_,
+                n_};
+    Archive a(r, prefix + "bird");
+    visit(a, b);
+    a.done();
+    return b;
+  };
+  BirdState b = read();
   const vpm::VpmState flow = load_vpm(r, prefix + "flow/");
   auto bad = [&](const std::string& what) {
     throw InputError(r.where(), "checkpoint: bird state: " + what);
@@ -116,14 +122,21 @@ void CoupledBird::load(const io::CheckpointReader& r, const std::string& prefix)
       bad("body coordinate role");
   }
   if (b.lines.size() != 2) bad("two lines expected");
-  // The model's roles first (set_body_motion rebuilds it); the saved state then overwrites
-  // what set_body_motion set.
-  if (b.body.role != body_.role) set_body_motion(b.body);
   const long nq = bird_.model.nq;
   if (b.s.q.size() != nq || b.s.qd.size() != nq) bad("multibody state of another size");
   for (const auto& d : b.d)
-    if (d.R_I.size() != d_.R_I.size() || d.tau.size() != nq) bad("kinematics of another size");
+    if (d.R_I.size() != d_.R_I.size() || d.tau.size() != nq || d.M.rows() != nq ||
+        d.M.cols() != nq || d.qdd.size() != nq || d.rate.size() != nq || d.q_applied.size() != nq)
+      bad("kinematics of another size");
+  if (b.loads.tau.size() != nq) bad("loads of another size");
   flow_->restore_state(flow);
+  // The model's roles first: set_body_motion rebuilds it, taking the lock values from the
+  // state (locked coordinates sit at theirs); the saved state then overwrites what it set.
+  if (b.body.role != body_.role) {
+    s_ = b.s;
+    set_body_motion(b.body);
+    b = read();
+  }
   body_ = b.body;
   body_q0_ = b.body_q0;
   body_damping_ = b.damping;
