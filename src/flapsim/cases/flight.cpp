@@ -66,6 +66,9 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
           "q0_sY, A_sY, A_sX, q0_sZ (ibis-identify's S.csv around the start gait)");
   s.real("control.a_translation", 0.8, Schema::positive(), "1/s",
          "double pole of the v_X and v_Z loops (eq. 15; the paper's 1/(5T))");
+  s.real("control.vz_damping", 0.0, {0, 100}, "N s/m",
+         "sink-rate damping -dF_Z/dv_Z given to the v_Z loop's pole placement (0: the paper's "
+         "integrator plant, eq. 14-15; docs/control.md \"Speed step\")");
   s.real("control.a_pitch", 1.3, Schema::positive(), "1/s",
          "triple pole of the pitch loop (eq. 16; the paper's 1/(3T))");
   s.real("control.theta_ref", 0.0, {-45, 45}, "deg", "pitch reference (nose up > 0)");
@@ -87,6 +90,9 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
            "body coordinates freed at the release, the others stay locked (x-z-pitch: the "
            "paper's; its freed pitch diverges faster than the period-mean loops act, "
            "docs/control.md \"Pitch\")");
+  s.boolean("control.pitch_compensation", true,
+            "eq. 11: subtract the period-mean pitch from q0_sY (false: the pitch's effect on the "
+            "wings is left to the loops)");
   s.boolean("control.loops", true,
             "close the loops after the release (false: the gait stays that of the release, "
             "the open-loop response)");
@@ -191,9 +197,10 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
         // the other three columns.
         MatX S_alloc = S;
         if (p.string("control.allocate") == "hold-A_sY") S_alloc.col(1).setZero();
-        out.model =
-            fc::longitudinal_model(S_alloc, q, run.result().mass, out.inertia_Y,
-                                   p.real("control.a_translation"), p.real("control.a_pitch"));
+        out.model = fc::longitudinal_model(S_alloc, q, run.result().mass, out.inertia_Y,
+                                           p.real("control.a_translation"),
+                                           p.real("control.a_pitch"), p.real("control.vz_damping"));
+        out.model.compensate_pitch = p.boolean("control.pitch_compensation");
         ctl = std::make_unique<fc::LongitudinalController>(out.model);
         cp::BodyMotion m = plan.hold;
         const std::string& which = p.string("control.free");
@@ -246,6 +253,15 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
              th_max * kRadToDeg});
     out.periods.push_back(fp);
   }
+  // A bird the loops did not hold is a failed run, not a result (its periods stay in the CSV).
+  if (run.result().status != cp::Status::ok) {
+    const int k = int(out.periods.size()) + 1;
+    throw RunError(run.steps_done(), "free flight",
+                   run.result().status_detail + " in period " + std::to_string(k) +
+                       (k > plan.hold_periods ? " (free)" : " (held)") +
+                       ": the loops did not hold the bird; " + plan.series +
+                       ".csv has the periods flown");
+  }
   out.grid_shift_cells = bird.grid_shift_cells();
   out.run = run.finish();
   return out;
@@ -255,12 +271,13 @@ bool flew_all(const FlightResult& f, const FlightPlan& plan) {
   return f.run.status == cp::Status::ok && int(f.periods.size()) == plan.periods;
 }
 
-bool check_flew(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx) {
+bool report_flown(const FlightResult& f, const FlightPlan& plan, scenario::RunContext& ctx) {
+  // (fly() fails the run if the bird left the domain or tumbled: here it flew)
   const bool flew = flew_all(f, plan);
-  ctx.result.check("the bird stayed in the domain, upright", flew,
-                   flew ? fmt("%g periods, grid moved %g, %g cells (X, Z)", plan.periods,
-                              f.grid_shift_cells[0], f.grid_shift_cells[2])
-                        : f.run.status_detail);
+  ctx.result.add_row("periods flown, grid moved",
+                     fmt("%g, %g, %g cells (X, Z)", double(f.periods.size()), f.grid_shift_cells[0],
+                         f.grid_shift_cells[2]),
+                     "the grid follows the bird");
   return flew;
 }
 
@@ -303,7 +320,9 @@ void report_flight(const FlightResult& f, scenario::RunContext& ctx) {
   auto& R = ctx.result;
   R.add_row("bird mass, pitch inertia", fmt("%.4g kg, %.4g kg m^2", f.run.mass, f.inertia_Y),
             "inertia about the CG at the release");
-  R.add_row("gains v_X, v_Z (k_P, k_I)", fmt("%.4g N s/m, %.4g N/m", m.x.kp, m.x.ki), "eq. 15");
+  R.add_row("gains v_X (k_P, k_I)", fmt("%.4g N s/m, %.4g N/m", m.x.kp, m.x.ki), "eq. 15");
+  R.add_row("gains v_Z (k_P, k_I)", fmt("%.4g N s/m, %.4g N/m", m.z.kp, m.z.ki),
+            m.z.kp == m.x.kp && m.z.ki == m.x.ki ? "eq. 15" : "eq. 15 with control.vz_damping");
   R.add_row(
       "gains theta (k_P, k_I, k_D)",
       fmt("%.4g N m/rad, %.4g N m/(rad s), %.4g N m s/rad", m.theta.kp, m.theta.ki, m.theta.kd),

@@ -272,8 +272,10 @@ coupling::Resolution resolution_from(const Params& p) {
 void domain_keys(Schema& s) {
   const coupling::Domain d;
   s.real("domain.front", d.front, Schema::positive(), "m", "grid ahead of the body");
-  s.real("domain.half_width", d.half_width, Schema::positive(), "m", "grid half width (Y)");
-  s.real("domain.half_height", d.half_height, Schema::positive(), "m", "grid half height (Z)");
+  s.real("domain.half_width", d.half_width, Schema::positive(), "m",
+         "grid half width (Y); grown by whole cells if the control-volume box needs it");
+  s.real("domain.half_height", d.half_height, Schema::positive(), "m",
+         "grid half height (Z); grown by whole cells if the control-volume box needs it");
   s.real("domain.bird_behind", d.bird_behind, Schema::nonneg(), "m",
          "grid behind the body origin for the bird itself (its lines reach X = -0.33 m)");
   s.real("wake.periods", d.wake_periods, Schema::positive(), "",
@@ -381,8 +383,11 @@ coupling::CouplingOptions coupling_from(const Params& p) {
 }
 
 nlohmann::json coupled_plan(const scenario::Params& p, int periods) {
+  const coupling::Resolution r = resolution_from(p);
+  std::vector<wake::Box> boxes;  // the kinds without the wake diagnostics have no box
+  if (p.values().count("wake.cv_box")) boxes = diagnostics_from(p).cv_boxes;
   const coupling::CouplingOptions o =
-      coupling::apply(coupling_from(p), resolution_from(p), domain_from(p));
+      coupling::apply(coupling_from(p), r, coupling::holding_boxes(domain_from(p), boxes, r.h));
   const vpm::MemoryEstimate e = vpm::estimate_memory(o.vpm);
   const long spp = std::lround(1.0 / (o.gait.f * o.dt));
   nlohmann::json j{{"grid", o.vpm.grid.n},          {"nodes", e.nodes},
