@@ -88,7 +88,9 @@ void check_resumable(const scenario::Kind& kind, const std::string& resolved,
                                ": a run resumes only with the flapsim that started it");
   if (r.scenario_hash() != resolved_hash(resolved))
     throw InputError(path, "written for another scenario than " + out_dir +
-                               "/scenario.resolved.toml: a run resumes only with its own");
+                               "/scenario.resolved.toml as this flapsim reads it (the file "
+                               "was changed, or this flapsim has other keys or defaults): a "
+                               "run resumes only with its own");
 }
 
 RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {

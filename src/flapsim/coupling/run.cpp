@@ -276,7 +276,7 @@ void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
   if (threads != omp_get_max_threads())
     std::cerr << "flapsim: warning: " << r.where() << ": written with " << threads
               << " threads, resumed with " << omp_get_max_threads()
-              << ": the results agree to round-off, not bit for bit\n";
+              << ": the results will not be bit-identical to a run that was not stopped\n";
   Archive a(r, "run/scalars");
   visit_state(a);
   a.done();
