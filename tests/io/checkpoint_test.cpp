@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "flapsim/core/error.hpp"
@@ -79,6 +80,36 @@ TEST(Checkpoint, CommitReplacesTheFileAtomically) {
   EXPECT_FALSE(std::filesystem::exists(p + ".tmp"));
   EXPECT_EQ(CheckpointReader::open(p).f64_1("x"), 1.0);
   EXPECT_THROW(CheckpointReader::open((dir / "none.bin").string()), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, StreamedFileEqualsTheInMemoryOneAndAnAbandonedOneLeavesThePrevious) {
+  const auto dir = std::filesystem::temp_directory_path() / "flapsim_checkpoint_stream";
+  std::filesystem::create_directories(dir);
+  const std::string p = (dir / "checkpoint.bin").string();
+  {
+    CheckpointWriter w =
+        CheckpointWriter::to_file(p, "flapsim 9.9.9", scenario_hash("kind = \"x\"\n"));
+    const CheckpointWriter m = sample();
+    w.f64("flow/alpha", CheckpointReader::parse(m.bytes(), "m").f64("flow/alpha"));
+    w.f64("empty", std::vector<double>{});
+    w.f64("one", 2.5);
+    w.i64("steps", {0, -7, std::numeric_limits<std::int64_t>::max()});
+    w.str("text", std::string("a\0b\nc", 5));
+    EXPECT_EQ(w.size(), m.size());
+    w.commit(p);
+    std::ifstream f(p, std::ios::binary);
+    const std::string on_disk((std::istreambuf_iterator<char>(f)),
+                              std::istreambuf_iterator<char>());
+    EXPECT_EQ(on_disk, m.bytes());
+  }
+  {  // a writer dropped before its commit (an error, a kill): the previous file stays
+    CheckpointWriter w = CheckpointWriter::to_file(p, "flapsim 9.9.9", 2);
+    w.f64("x", 1.0);
+    EXPECT_TRUE(std::filesystem::exists(p + ".tmp"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(p + ".tmp"));
+  EXPECT_EQ(CheckpointReader::open(p).f64_1("one"), 2.5);
   std::filesystem::remove_all(dir);
 }
 

@@ -255,7 +255,7 @@ void CoupledRun::visit_state(Archive& a) {
 
 void CoupledRun::write_checkpoint() {
   const auto t0 = std::chrono::steady_clock::now();
-  io::CheckpointWriter w(out_.program(), out_.scenario_hash());
+  auto w = io::CheckpointWriter::to_file(checkpoint_path(), out_.program(), out_.scenario_hash());
   w.i64("run/threads", omp_get_max_threads());
   Archive a;
   visit_state(a);

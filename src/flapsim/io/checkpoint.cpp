@@ -79,22 +79,70 @@ CheckpointWriter::CheckpointWriter(std::string program, std::uint64_t hash) {
   put<std::uint64_t>(head_, hash);
 }
 
-std::vector<char> CheckpointWriter::preamble() const {
+CheckpointWriter CheckpointWriter::to_file(const std::string& path, std::string program,
+                                           std::uint64_t hash) {
+  CheckpointWriter w(std::move(program), hash);
+  const std::string tmp = path + ".tmp";
+  w.fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (w.fd_ < 0) throw RunError(-1, "I/O", io_error("cannot open", tmp));
+  w.path_ = path;
+  const std::vector<char> room(w.prefix_size(), 0);  // the header goes here at commit
+  write_all(w.fd_, room.data(), room.size(), tmp);
+  return w;
+}
+
+CheckpointWriter::CheckpointWriter(CheckpointWriter&& o) noexcept
+    : head_(std::move(o.head_)),
+      buf_(std::move(o.buf_)),
+      blocks_(o.blocks_),
+      body_bytes_(o.body_bytes_),
+      body_crc_(o.body_crc_),
+      names_(std::move(o.names_)),
+      fd_(o.fd_),
+      path_(std::move(o.path_)) {
+  o.fd_ = -1;
+}
+
+CheckpointWriter::~CheckpointWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink((path_ + ".tmp").c_str());
+  }
+}
+
+std::size_t CheckpointWriter::prefix_size() const { return 8 + 4 + 8 + head_.size() + 8; }
+
+std::vector<char> CheckpointWriter::prefix() const {
   std::vector<char> p;
   put_bytes(p, kMagic, 8);
   put<std::uint32_t>(p, kCheckpointFormat);
   put<std::uint64_t>(p, std::uint64_t(size()));
+  put_bytes(p, head_.data(), head_.size());
+  put<std::uint64_t>(p, blocks_);
   return p;
+}
+
+void CheckpointWriter::emit(const void* p, std::size_t n) {
+  if (n == 0) return;
+  body_crc_ = crc(static_cast<const char*>(p), n, body_crc_);
+  body_bytes_ += n;
+  if (fd_ >= 0)
+    write_all(fd_, static_cast<const char*>(p), n, path_ + ".tmp");
+  else
+    put_bytes(buf_, p, n);
 }
 
 void CheckpointWriter::block(const std::string& name, std::uint8_t type, std::uint64_t count,
                              const void* data, std::size_t bytes) {
   FLAPSIM_CHECK(!names_.count(name), "checkpoint block '" + name + "' written twice");
+  FLAPSIM_CHECK(fd_ >= 0 || path_.empty(), "checkpoint block after commit");
   names_[name] = true;
-  put_str(buf_, name);
-  put<std::uint8_t>(buf_, type);
-  put<std::uint64_t>(buf_, count);
-  put_bytes(buf_, data, bytes);
+  std::vector<char> h;
+  put_str(h, name);
+  put<std::uint8_t>(h, type);
+  put<std::uint64_t>(h, count);
+  emit(h.data(), h.size());
+  emit(data, bytes);
   ++blocks_;
 }
 
@@ -109,12 +157,9 @@ void CheckpointWriter::str(const std::string& name, const std::string& s) {
 }
 
 std::string CheckpointWriter::bytes() const {
-  std::vector<char> count;
-  put<std::uint64_t>(count, blocks_);
-  const std::vector<char> pre = preamble();
+  FLAPSIM_CHECK(path_.empty(), "CheckpointWriter::bytes of a streaming writer");
+  const std::vector<char> pre = prefix();
   std::string out(pre.begin(), pre.end());
-  out.append(head_.begin(), head_.end());
-  out.append(count.begin(), count.end());
   out.append(buf_.begin(), buf_.end());
   std::vector<char> c;
   put<std::uint32_t>(c, crc(out.data(), out.size()));
@@ -122,30 +167,30 @@ std::string CheckpointWriter::bytes() const {
   return out;
 }
 
-void CheckpointWriter::commit(const std::string& path) const {
+void CheckpointWriter::commit(const std::string& path) {
   const std::string tmp = path + ".tmp";
-  std::vector<char> count;
-  put<std::uint64_t>(count, blocks_);
-  const std::vector<char> pre = preamble();
-  std::uint32_t c = crc(pre.data(), pre.size());
-  c = crc(head_.data(), head_.size(), c);
-  c = crc(count.data(), count.size(), c);
-  c = crc(buf_.data(), buf_.size(), c);
+  const std::vector<char> pre = prefix();
+  // CRC-32 of the header followed by the blocks, from the blocks' own (zlib's combination).
+  const std::uint32_t c = static_cast<std::uint32_t>(
+      crc32_combine(crc(pre.data(), pre.size()), body_crc_, z_off_t(body_bytes_)));
   std::vector<char> tail;
   put<std::uint32_t>(tail, c);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw RunError(-1, "I/O", io_error("cannot open", tmp));
-  try {
-    write_all(fd, pre.data(), pre.size(), tmp);
-    write_all(fd, head_.data(), head_.size(), tmp);
-    write_all(fd, count.data(), count.size(), tmp);
-    write_all(fd, buf_.data(), buf_.size(), tmp);
-    write_all(fd, tail.data(), tail.size(), tmp);
-    if (::fsync(fd) != 0) throw RunError(-1, "I/O", io_error("cannot sync", tmp));
-  } catch (...) {
-    ::close(fd);
-    throw;
+  if (fd_ < 0) {  // in memory: the whole file now
+    FLAPSIM_CHECK(path_.empty(), "CheckpointWriter::commit called twice");
+    fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw RunError(-1, "I/O", io_error("cannot open", tmp));
+    path_ = path;
+    write_all(fd_, pre.data(), pre.size(), tmp);
+    write_all(fd_, buf_.data(), buf_.size(), tmp);
+  } else {
+    FLAPSIM_CHECK(path == path_, "a streaming checkpoint commits to the path it was made for");
+    if (::pwrite(fd_, pre.data(), pre.size(), 0) != ssize_t(pre.size()))
+      throw RunError(-1, "I/O", io_error("cannot write", tmp));
   }
+  write_all(fd_, tail.data(), tail.size(), tmp);
+  if (::fsync(fd_) != 0) throw RunError(-1, "I/O", io_error("cannot sync", tmp));
+  const int fd = fd_;
+  fd_ = -1;  // from here on the file is not removed by the destructor
   if (::close(fd) != 0) throw RunError(-1, "I/O", io_error("cannot close", tmp));
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw RunError(-1, "I/O", io_error("cannot rename " + tmp + " to", path));

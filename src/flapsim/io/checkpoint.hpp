@@ -13,9 +13,10 @@
 //   u32 crc32                       zlib's CRC-32 of every byte before it
 // with str = u32 length + bytes. Names are unique; readers look blocks up by name, so a block
 // a reader does not ask for is ignored and a missing one is a clear error.
-// Writing (CheckpointWriter::commit): the whole file goes to PATH.tmp, is flushed to the disk
-// (fsync), renamed over PATH and the folder is synced: PATH is always either the previous
-// checkpoint or the new one, complete.
+// Writing (CheckpointWriter::to_file, commit): the blocks stream to PATH.tmp as they come, the
+// header (with the size and the block count) is written last at the front, the file is flushed
+// to the disk (fsync), renamed over PATH and the folder is synced: PATH is always either the
+// previous checkpoint or the new one, complete.
 // Reading (CheckpointReader): the whole file is read and checked (magic, format, sizes,
 // checksum) before any block is handed out; a bad file throws InputError naming it.
 #pragma once
@@ -36,7 +37,17 @@ std::uint64_t scenario_hash(const std::string& text);
 
 class CheckpointWriter {
  public:
+  /// A writer that keeps the file in memory until commit (tests, fuzzing seeds).
   CheckpointWriter(std::string program, std::uint64_t scenario_hash);
+  /// A writer that streams each block to path.tmp as it is written (no copy of the data in
+  /// memory); commit(path) completes the file and renames it. Throws RunError on I/O failure.
+  static CheckpointWriter to_file(const std::string& path, std::string program,
+                                  std::uint64_t scenario_hash);
+  CheckpointWriter(CheckpointWriter&& o) noexcept;
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(CheckpointWriter&&) = delete;
+  ~CheckpointWriter();  ///< a streamed file never committed is removed
 
   void f64(const std::string& name, const double* v, std::size_t n);
   void f64(const std::string& name, const std::vector<double>& v) { f64(name, v.data(), v.size()); }
@@ -46,20 +57,26 @@ class CheckpointWriter {
   void str(const std::string& name, const std::string& s);
 
   /// Bytes of the file with the blocks so far.
-  std::size_t size() const { return 8 + 4 + 8 + head_.size() + 8 + buf_.size() + 4; }
-  /// Writes the file atomically (see the top of this file). Throws RunError on I/O failure.
-  void commit(const std::string& path) const;
-  /// The complete file's bytes (for tests and the fuzz seed).
+  std::size_t size() const { return prefix_size() + std::size_t(body_bytes_) + 4; }
+  /// Writes the file atomically (see the top of this file); a streaming writer's path must be
+  /// the one it was made for. Once only. Throws RunError on I/O failure.
+  void commit(const std::string& path);
+  /// The complete file's bytes (in-memory writers only).
   std::string bytes() const;
 
  private:
   void block(const std::string& name, std::uint8_t type, std::uint64_t count, const void* data,
              std::size_t bytes);
-  std::vector<char> preamble() const;  // magic, format, size
-  std::vector<char> head_;             // program, hash (the block count follows it)
-  std::vector<char> buf_;              // the blocks
-  std::uint64_t blocks_ = 0;
+  void emit(const void* p, std::size_t n);  // a block's bytes: to the file or buf_
+  std::size_t prefix_size() const;          // magic, format, size, head_, block count
+  std::vector<char> prefix() const;
+  std::vector<char> head_;  // program, hash
+  std::vector<char> buf_;   // the blocks (in-memory writer)
+  std::uint64_t blocks_ = 0, body_bytes_ = 0;
+  std::uint32_t body_crc_ = 0;  // CRC-32 of the blocks' bytes
   std::map<std::string, bool> names_;
+  int fd_ = -1;       // streaming writer: path_.tmp, open
+  std::string path_;  // streaming writer: the final path
 };
 
 class CheckpointReader {
