@@ -47,7 +47,7 @@ void VpmSolver::restore_state(const VpmState& s) {
   if (s.n_on_nodes > np || s.node_of.size() != s.n_on_nodes) bad("particles on nodes");
   for (std::size_t id : s.node_of)
     if (id >= N) bad("particle node out of the grid");
-  if (s.grid.origin != g.origin) {  // re-centred (shift_grid): the grid-bound helpers move too
+  if (s.grid.origin != g.origin) {  // re-centred (shift_grid): the interpolator and stencils move too
     m.opt.grid = s.grid;
     m.interp = Interpolator(s.grid, m.periodic, m.opt.kernel);
     m.st = Stencils(s.grid, m.periodic);
