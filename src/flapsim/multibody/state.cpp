@@ -21,6 +21,9 @@ Data::Data(const Model& m) : ldlt(static_cast<Eigen::Index>(m.free.size())) {
   Mff = MatX::Zero(nf, nf);
   rhs_f = VecX::Zero(nf);
   scale_f = VecX::Ones(nf);
+  // Sets every member of the factorisation: a never-computed Eigen::LDLT leaves its info
+  // uninitialised, and copying a Data (a checkpoint does) would read it.
+  ldlt.compute(Mff);
   aba_IA.assign(n, Mat6::Zero());
   for (auto* v : {&aba_pA, &aba_U, &aba_c, &aba_V, &aba_a, &aba_S}) v->assign(n, Vec6::Zero());
   aba_D.assign(n, 0.0);
