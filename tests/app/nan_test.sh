@@ -66,9 +66,11 @@ expect vortex-ring.particles particles@2 velocity "$tmp/ring/vortex-ring" -- \
   "$exe" validate vortex-ring --quick -q -j 1 --out "$tmp/ring"
 expect multibody-energy.body body@10 multibody "$tmp/mb/multibody-energy" -- \
   "$exe" validate multibody-energy --quick -q -j 1 --out "$tmp/mb"
-# A diverging controller: on this grid the freed pitch runs away within two free periods
+# A diverging controller: with the short, water-density body (a tenth of the pitch inertia)
+# and loops after each period the freed pitch runs away within a few free periods
 # (docs/control.md, "Pitch"); the run fails naming the step, not a tumbling bird with numbers.
 expect ibis-trim.tumble none free "$tmp/tumble" -- "$exe" run scenarios/ibis_trim.toml \
-  "${coarse[@]}" --set control.hold_periods=2 --set trim.free_periods=4 --set wake.periods=1 \
-  --set control.free=x-z-pitch --set output.field_phases=0 --no-plots -q -j 1 --out "$tmp/tumble"
+  "${coarse[@]}" --set control.hold_periods=2 --set trim.free_periods=10 --set wake.periods=1 \
+  --set body.length=0.18 --set control.update=period --set gait.blend_time=0.25 \
+  --set output.field_phases=0 --no-plots -q -j 1 --out "$tmp/tumble"
 exit $fails

@@ -31,8 +31,7 @@ TEST(Anatomy, BodyEllipsoidHasThePapersFrontalArea) {
   const fb::AnatomySpec a = fb::AnatomySpec::ibis();
   const flapsim::Vec3 s = fb::body_semi_axes(a);
   EXPECT_NEAR(kPi * s.y() * s.z(), 9.19e-3, 1e-15);
-  // Volume × density = mass.
-  EXPECT_NEAR(4.0 / 3.0 * kPi * s.x() * s.y() * s.z() * a.body_density, a.body_mass, 1e-12);
+  EXPECT_DOUBLE_EQ(2 * s.x(), a.body_length);  // the bird's length along X
   const flapsim::Mat3 I = fb::body_inertia(a);
   EXPECT_NEAR(I(0, 0), a.body_mass / 5 * 2 * s.y() * s.y(), 1e-15);
   EXPECT_GT(I(1, 1), I(0, 0));  // prolate along X

@@ -22,9 +22,8 @@ set_tests_properties(control.ibis-identify.coarse control.ibis-equilibrium.coars
   PROPERTIES LABELS "validation" TIMEOUT 900)
 # The free-flight kinds (cases/flight.hpp): the full cases at h = 5 cm are long; make test
 # flies each on the coarse grid for a few periods and checks the mechanics
-# (tests/validation/check_flight.py): hold, release, loops, outputs. On this grid the freed pitch
-# diverges within two periods (docs/control.md, "Pitch"): the trim flies one free period with
-# it, the others two with X and Z free.
+# (tests/validation/check_flight.py): hold, release, loops, outputs, with X, Z and pitch free
+# (the kinds' default) and, for the trim, with the pitch held too.
 flapsim_validation(ibis-trim LONG TIMEOUT 14400)
 flapsim_validation(ibis-speed-step LONG TIMEOUT 28800)
 flapsim_validation(power-table LONG TIMEOUT 28800)
@@ -32,22 +31,29 @@ set(_check "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_flight.py")
 set(_flight "--set control.hold_periods=2 --set wake.periods=1 --set output.field_phases=2")
 add_test(NAME control.ibis-trim.coarse
   COMMAND sh -c "$<TARGET_FILE:flapsim> run scenarios/ibis_trim.toml ${_coarse} ${_flight} \
-    --set trim.free_periods=1 --set control.free=x-z-pitch \
+    --set trim.free_periods=3 \
     --out ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse > /dev/null \
-    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse ibis-trim 2 1 x-z-pitch"
+    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse ibis-trim 2 3 x-z-pitch"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME control.ibis-trim.coarse.x-z
+  COMMAND sh -c "$<TARGET_FILE:flapsim> run scenarios/ibis_trim.toml ${_coarse} ${_flight} \
+    --set trim.free_periods=2 --set control.free=x-z \
+    --out ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse_xz > /dev/null \
+    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/trim_coarse_xz ibis-trim 2 2 x-z"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME control.ibis-speed-step.coarse
   COMMAND sh -c "$<TARGET_FILE:flapsim> run scenarios/ibis_speed_step.toml ${_coarse} ${_flight} \
-    --set speed.t_step=0.6 --set speed.ramp=0.25 --set speed.t_end=1.0 --set control.free=x-z \
+    --set speed.t_step=0.6 --set speed.ramp=0.25 --set speed.t_end=1.0 \
     --out ${CMAKE_CURRENT_BINARY_DIR}/speed_step_coarse > /dev/null \
-    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/speed_step_coarse ibis-speed-step 2 2 x-z -1"
+    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/speed_step_coarse ibis-speed-step 2 2 x-z-pitch -1"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME control.power-table.coarse
   COMMAND sh -c "$<TARGET_FILE:flapsim> run scenarios/power_table.toml ${_coarse} ${_flight} \
     --set power.free_periods=2 --set power.check_periods=1 --set power.speeds=[14,16] \
-    --set power.stall=separation-lag --set control.free=x-z \
+    --set power.stall=separation-lag \
     --out ${CMAKE_CURRENT_BINARY_DIR}/power_coarse > /dev/null \
-    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/power_coarse power-table 2 2 x-z"
+    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/power_coarse power-table 2 2 x-z-pitch"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(control.ibis-trim.coarse control.ibis-speed-step.coarse
+set_tests_properties(control.ibis-trim.coarse control.ibis-trim.coarse.x-z
+  control.ibis-speed-step.coarse
   control.power-table.coarse PROPERTIES LABELS "validation" TIMEOUT 900)

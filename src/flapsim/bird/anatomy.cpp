@@ -57,7 +57,7 @@ void validate(const AnatomySpec& a) {
   };
   need(a.body_mass > 0, "body mass must be positive");
   need(a.body_frontal_area > 0, "body frontal area must be positive");
-  need(a.body_density > 0, "body density must be positive");
+  need(a.body_length > 0, "body length must be positive");
   need(a.wing_mass > 0, "wing mass must be positive");
   need(a.l_arm > 0 && a.l_forearm > 0 && a.l_hand > 0, "bone lengths must be positive");
   need(a.bone_radius > 0, "bone radius must be positive");
@@ -78,10 +78,8 @@ void validate(const AnatomySpec& a) {
 }
 
 Vec3 body_semi_axes(const AnatomySpec& a) {
-  const double b = std::sqrt(a.body_frontal_area / kPi);
-  // Volume m/ρ = (4/3) π a b c with π b c = S_b.
-  const double ax = 3.0 * a.body_mass / (4.0 * a.body_density * a.body_frontal_area);
-  return {ax, b, b};
+  const double b = std::sqrt(a.body_frontal_area / kPi);  // π b c = S_b with b = c
+  return {0.5 * a.body_length, b, b};
 }
 
 Mat3 body_inertia(const AnatomySpec& a) {

@@ -40,7 +40,9 @@ struct AnatomySpec {
   double body_mass = 1.1;                ///< kg (section 3)
   double body_frontal_area = 9.19e-3;    ///< m², S_b of section 3: π b c with b = c
   double body_drag_coefficient = 0.291;  ///< C_D,body of the body drag (eq. 5, section 3)
-  double body_density = 1000.0;          ///< kg/m³; with the mass it sets the semi-axis a
+  /// m, the ellipsoid's length 2a along X: the ibis's length from bill to tail (70–80 cm),
+  /// so that the body's pitch inertia is that of the whole bird's outline (docs/bird.md).
+  double body_length = 0.72;
   /// Right shoulder in body axes, m (left: y negated). X: ahead of the CoG so that the fixed-body
   /// equilibrium at A_sY = 5 deg keeps figure 6's sweep q0_sZ = 30 deg (docs/control.md).
   Vec3 shoulder_B{0.19, 0.0541, 0.0};

@@ -19,12 +19,13 @@ using scenario::Schema;
 
 namespace {
 
-// S of the default bird around its minimum-power fixed-body equilibrium (h = 5 cm, gait
-// (3.03, 4, 24.47, 29.92) deg, 4th period; ibis-identify's S.csv there): rows F_Z, F_X, M_Y
+// S of the default bird without the section moment (the free-flight kinds' lines, below)
+// around its fixed-body equilibrium at A_sY = 4 deg (h = 5 cm, gait (4.15, 4, 28.1, 38.4) deg,
+// 4th period; ibis-identify's S.csv there, docs/control.md "Pitch"): rows F_Z, F_X, M_Y
 // (N/deg, N/deg, N m/deg), columns q0_sY, A_sY, A_sX, q0_sZ.
-const std::vector<double> kFlightS_per_deg = {-1.65995,   -0.0027533, -0.0647048, 0.221011,     //
-                                              -0.0897685, -0.0658081, 0.0783072,  -0.00742249,  //
-                                              0.0528671,  -0.02476,   0.0348087,  -0.0552843};
+const std::vector<double> kFlightS_per_deg = {-1.2927,   -0.0089551, -0.065979, 0.29556,    //
+                                              -0.12368,  -0.046539,  0.06773,   -0.012474,  //
+                                              0.0066582, -0.015197,  0.031847,  -0.062227};
 
 /// The bird's moment of inertia (kg m^2) about the Y axis through its CG, kinematics d.
 double pitch_inertia(const cp::CoupledBird& b, const mb::Data& d) {
@@ -53,6 +54,13 @@ std::vector<std::string> flight_columns() {
 
 void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_periods) {
   controlled_bird_keys(s, gait_deg);
+  // The paper's free flight (figure 10, docs/control.md "Pitch"): the lines transfer forces
+  // only (section 2.3; with the airfoil's nose-down section moment the trimmed bird is 8 times
+  // more unstable in pitch than any period-mean loop can hold), and the loops act after every
+  // step on the running mean of eq. 7, each change blended in over a quarter period: the
+  // delays of the loop (half a period in the mean, half the blend) are what limit it.
+  s.set_default("polar.section_moment", false);
+  s.set_default("gait.blend_time", 0.0625);
   wake_keys(s);
   // Several periods of wake behind the bird: figure 13's tip-vortex rise over a low-lift phase
   // shows a period or more behind the wings.
@@ -79,17 +87,16 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
             "force at the release; ibis-equilibrium's method)");
   s.real("control.hold_max_step", 2.0, Schema::positive(), "deg",
          "largest change of one gait parameter per correction during the hold");
-  s.string("control.update", std::string("period"), {"period", "step"},
+  s.string("control.update", std::string("step"), {"period", "step"},
            "when the loops act: after each period on its means (period), or after every flow "
            "step on the running mean over the last period, eq. 7 at every t (step; each new "
            "gait target then blends in over gait.blend_time, C²)");
   s.string("control.allocate", std::string("all"), {"all", "hold-A_sY"},
            "gait parameters the loops move: all four by S+ (eq. 11, the paper's), or "
            "q0_sY, A_sX, q0_sZ with A_sY held (S restricted to those columns: square, inverted)");
-  s.string("control.free", std::string("x-z"), {"x-z-pitch", "x-z", "pitch"},
+  s.string("control.free", std::string("x-z-pitch"), {"x-z-pitch", "x-z", "pitch"},
            "body coordinates freed at the release, the others stay locked (x-z-pitch: the "
-           "paper's; its freed pitch diverges faster than the period-mean loops act, "
-           "docs/control.md \"Pitch\")");
+           "paper's; docs/control.md \"Pitch\" for what holding the pitch needs)");
   s.boolean("control.pitch_compensation", true,
             "eq. 11: subtract the period-mean pitch from q0_sY (false: the pitch's effect on the "
             "wings is left to the loops)");

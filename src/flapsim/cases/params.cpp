@@ -53,8 +53,8 @@ void anatomy_keys(Schema& s) {
          "frontal area S_b of the body ellipsoid and of its drag (section 3, eq. 5)");
   s.real("body.cd", a.body_drag_coefficient, Schema::positive(), "",
          "body drag coefficient C_D,body (eq. 5)");
-  s.real("body.density", a.body_density, Schema::positive(), "kg/m3",
-         "body density: sets the ellipsoid's semi-axis along X (docs/bird.md)");
+  s.real("body.length", a.body_length, Schema::positive(), "m",
+         "length of the body ellipsoid along X (its pitch inertia; docs/bird.md)");
   s.reals("body.shoulder",
           std::vector<double>{a.shoulder_B.x(), a.shoulder_B.y(), a.shoulder_B.z()}, 3, {}, "m",
           "right shoulder in body axes (left: y negated)");
@@ -97,7 +97,7 @@ fb::AnatomySpec anatomy_from(const Params& p) {
   a.body_mass = p.real("body.mass");
   a.body_frontal_area = p.real("body.frontal_area");
   a.body_drag_coefficient = p.real("body.cd");
-  a.body_density = p.real("body.density");
+  a.body_length = p.real("body.length");
   const auto& sh = p.reals("body.shoulder");
   a.shoulder_B = Vec3(sh[0], sh[1], sh[2]);
   a.wing_mass = p.real("wing.mass");

@@ -6,7 +6,7 @@
 //   flow        flow.speed, flow.density, flow.viscosity   FlowParams
 //   gravity     gravity                                    m/s^2 along +Z
 //   anatomy     body.mass, body.frontal_area, body.cd,     bird::AnatomySpec (appendix A,
-//               body.density, body.shoulder, wing.*,       section 3)
+//               body.length, body.shoulder, wing.*,        section 3)
 //               feathers.*, tendons.*
 //   body        body.free_<c>, body.<c> for the six body   roles and lock / start values of
 //               coordinates x, y, z, yaw, pitch, roll      bird::BirdSpec

@@ -22,7 +22,7 @@ namespace cp = flapsim::coupling;
 using scenario::Params;
 using scenario::Schema;
 
-constexpr std::array<double, 4> kStepGait = {3.03, 4, 24.47, 29.92};  // as ibis-trim
+constexpr std::array<double, 4> kStepGait = {4.15, 4, 28.1, 38.4};  // as ibis-trim
 
 void speed_step_keys(Schema& s) {
   flight_keys(s, kStepGait, 4);

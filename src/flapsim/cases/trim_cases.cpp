@@ -19,9 +19,9 @@ namespace cp = flapsim::coupling;
 using scenario::Params;
 using scenario::Schema;
 
-// The start gait: the default bird's minimum-power fixed-body equilibrium (ibis-equilibrium at
-// h = 5 cm, A_sY = 4 deg; docs/control.md).
-constexpr std::array<double, 4> kTrimGait = {3.03, 4, 24.47, 29.92};
+// The start gait: the default bird's fixed-body equilibrium at A_sY = 4 deg with the lines'
+// forces only (ibis-equilibrium at h = 5 cm, polar.section_moment = false; docs/control.md).
+constexpr std::array<double, 4> kTrimGait = {4.15, 4, 28.1, 38.4};
 
 void trim_keys(Schema& s) {
   flight_keys(s, kTrimGait, 4);
