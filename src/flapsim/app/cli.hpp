@@ -40,8 +40,9 @@ struct RunReport {
 std::uint64_t resolved_hash(const std::string& resolved);
 
 /// The checks of `run --resume` before anything is run (InputError if one fails): the kind
-/// writes checkpoints, OUT/checkpoint.bin exists, is sound and was written by this program for
-/// this resolved scenario text.
+/// writes checkpoints, OUT holds one (checkpoint.bin, or checkpoint_NAME.bin for a kind of
+/// several runs), and each is sound and was written by this program for this resolved scenario
+/// text.
 void check_resumable(const scenario::Kind& kind, const std::string& resolved,
                      const std::string& program, const std::string& out_dir);
 

@@ -77,20 +77,29 @@ void check_resumable(const scenario::Kind& kind, const std::string& resolved,
     throw InputError(out_dir + "/scenario.resolved.toml",
                      "kind '" + kind.name + "' writes no checkpoints: --resume continues only " +
                          "the kinds that do (flapsim describe KIND: output.checkpoint_every)");
-  const std::string path = (fs::path(out_dir) / "checkpoint.bin").string();
-  if (!fs::exists(path))
-    throw InputError(path,
+  // OUT/checkpoint.bin, or the checkpoints of a kind of several runs (checkpoint_NAME.bin).
+  std::vector<std::string> paths;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("checkpoint", 0) == 0 && e.path().extension() == ".bin")
+      paths.push_back(e.path().string());
+  }
+  if (paths.empty())
+    throw InputError((fs::path(out_dir) / "checkpoint.bin").string(),
                      "no checkpoint: the run stopped before its first one "
                      "(output.checkpoint_every periods); run it again without --resume");
-  const io::CheckpointReader r = io::CheckpointReader::open(path);
-  if (r.program() != program)
-    throw InputError(path, "written by " + r.program() + ", this is " + program +
-                               ": a run resumes only with the flapsim that started it");
-  if (r.scenario_hash() != resolved_hash(resolved))
-    throw InputError(path, "written for another scenario than " + out_dir +
-                               "/scenario.resolved.toml as this flapsim reads it (the file "
-                               "was changed, or this flapsim has other keys or defaults): a "
-                               "run resumes only with its own");
+  for (const std::string& path : paths) {
+    const io::CheckpointReader r = io::CheckpointReader::open(path);
+    if (r.program() != program)
+      throw InputError(path, "written by " + r.program() + ", this is " + program +
+                                 ": a run resumes only with the flapsim that started it");
+    if (r.scenario_hash() != resolved_hash(resolved))
+      throw InputError(path, "written for another scenario than " + out_dir +
+                                 "/scenario.resolved.toml as this flapsim reads it (the file "
+                                 "was changed, or this flapsim has other keys or defaults): a "
+                                 "run resumes only with its own");
+  }
 }
 
 RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
@@ -107,6 +116,12 @@ RunReport run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
   out.set_identity(program, resolved_hash(resolved));
   out.set_resuming(opt.resume);
   if (!opt.resume) {  // a resumed run keeps the folder's (the same text, checked above)
+    // A new run replaces the folder's: an earlier run's checkpoints are not its own.
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out.dir(), ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("checkpoint", 0) == 0 && e.path().extension() == ".bin") fs::remove(e.path());
+    }
     std::ofstream f(out.path("scenario.resolved.toml"));
     f << resolved;
     if (!f) throw RunError(-1, "I/O", "cannot write " + out.path("scenario.resolved.toml"));

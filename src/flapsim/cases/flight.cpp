@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "flapsim/control/period_average.hpp"
 #include "flapsim/control/trim_controller.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/coupling/checkpoint.hpp"
 #include "flapsim/io/output.hpp"
 
 namespace flapsim::cases {
@@ -100,6 +102,7 @@ void flight_keys(Schema& s, const std::array<double, 4>& gait_deg, int hold_peri
             "soft release: dampers on X, Z and pitch faded to zero over these periods (0: none)");
   s.real("control.release_tau", 0.05, Schema::positive(), "s",
          "soft release: the dampers' time constant at the release (m/C, I_Y/C)");
+  checkpoint_key(s);
 }
 
 cp::RunSpec flight_run_spec(const Params& p, const std::string& label, int periods) {
@@ -112,7 +115,21 @@ cp::RunSpec flight_run_spec(const Params& p, const std::string& label, int perio
   s.output.snapshots = static_cast<int>(p.integer("output.snapshots"));
   s.output.vtk_every = 0;  // the bird's VTK at the field phases only
   s.output.field_every = 0;
+  s.output.checkpoint_every = static_cast<int>(p.integer("output.checkpoint_every"));
   return s;
+}
+
+namespace {
+
+void visit(cp::Archive& a, Reference& r) { a(r.q), a(r.S), a(r.cbar), a(r.weight), a(r.body_drag); }
+
+}  // namespace
+
+void visit(cp::Archive& a, FlightPeriod& fp) {
+  a(fp.period), a(fp.t_end), a(fp.free), a(fp.q);
+  cp::visit(a, fp.mean);
+  cp::visit(a, fp.ref);
+  a(fp.dF), a(fp.vZ_abs_max), a(fp.pitch_min), a(fp.pitch_max);
 }
 
 FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& plan,
@@ -120,7 +137,7 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   FlightResult out;
   cp::CoupledRun run(spec, ctx.out, ctx.progress);
   cp::CoupledBird& bird = run.bird();
-  bird.set_body_motion(plan.hold);
+  if (!run.resumed()) bird.set_body_motion(plan.hold);
   const double T = run.period(), f = spec.model.gait.f, dt = bird.options().dt;  // s, Hz, s
   MatX S(3, 4);
   for (int i = 0; i < 12; ++i) S(i / 4, i % 4) = p.reals("control.S")[i] * kRadToDeg;
@@ -128,6 +145,14 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   io::CsvWriter& csv = ctx.out.timeseries(flight_columns(), plan.series);
   std::unique_ptr<fc::TrimController> trim;
   std::unique_ptr<fc::LongitudinalController> ctl;
+  auto make_trim = [&] {  // the hold's corrections (from the second period on)
+    fc::TrimControllerOptions o;
+    o.tolerance = VecX(3);
+    o.tolerance << 0.01 * out.ref.weight, 0.01 * out.ref.weight, 0.01;
+    o.max_step_rad = p.real("control.hold_max_step") * kDegToRad;
+    o.broyden = false;
+    trim = std::make_unique<fc::TrimController>(S, 1, force_target(out.ref), o);
+  };
   // The soft release: damping constants of X and Z (N s/m; x), of the pitch (N m s/rad; z).
   Vec3 release_C = Vec3::Zero();
   double t_release = 0;
@@ -137,38 +162,72 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
   const bool every_step = p.string("control.update") == "step" && p.boolean("control.loops");
   fc::PeriodAverage running(T);
   VecX state(3);
-  for (int k = 1; k <= plan.periods; ++k) {
-    FlightPeriod fp;
+  int k = 1;  // the period being flown (1-based)
+  FlightPeriod fp;
+  auto begin_period = [&] {
+    fp = FlightPeriod{};
     fp.period = k;
     fp.free = k > plan.hold_periods;
     fp.q = q;
-    double vz_max = 0, th_min = 1e300, th_max = -1e300;
-    bool ok = true;
-    do {
+    fp.pitch_min = 1e300, fp.pitch_max = -1e300;
+  };
+  // What the loops carry from one step to the next (the checkpoint's run/driver): everything
+  // above that changes, the controllers' states, and the periods flown.
+  auto visit_loop = [&](cp::Archive& a) {
+    a(k), visit(a, fp), a(q);
+    bool has_trim = trim != nullptr, has_ctl = ctl != nullptr;
+    fc::TrimController::State ts = trim ? trim->state() : fc::TrimController::State{};
+    fc::LongitudinalController::State cs = ctl ? ctl->state() : fc::LongitudinalController::State{};
+    a(has_trim), a(has_ctl);
+    if (has_trim) cp::visit(a, ts);
+    if (has_ctl) cp::visit(a, cs);
+    a(release_C), a(t_release), a(release_rate);
+    cp::visit(a, running);
+    a.list(out.periods);
+    visit(a, out.ref);
+    cp::visit(a, out.model);
+    a(out.inertia_Y), a(out.release_period);
+    if (!a.reading()) return;
+    try {
+      if (has_trim) make_trim(), trim->restore(ts);
+    } catch (const std::invalid_argument&) {
+      throw InputError(spec.output.series, "checkpoint: a trim controller of other sizes");
+    }
+    if (has_ctl) {
+      if (out.model.S.rows() != 3 || out.model.S_pinv.cols() != 3 || out.model.q_eq.size() != 4)
+        throw InputError(spec.output.series, "checkpoint: a flight controller of other sizes");
+      ctl = std::make_unique<fc::LongitudinalController>(out.model);
+      ctl->restore(cs);
+    }
+  };
+  // A resumed flight continues from the step its checkpoint followed, whose report it has not
+  // handled yet.
+  bool pending = run.checkpoint_with(visit_loop);
+  if (!pending) begin_period();
+  while (k <= plan.periods) {
+    if (!pending) {
       if (release_C.x() > 0) {  // the soft release, faded linearly in time
         const double w = std::max(0.0, 1.0 - (bird.state().t - t_release) / (n_release * T));
         bird.set_body_damping({w * release_C.x(), 0, w * release_C.x(), 0, w * release_C.z(), 0},
                               release_rate);
       }
-      if (!run.step()) {
-        ok = false;
-        break;
-      }
-      const cp::StepReport& r = bird.report();
-      state << r.v_cg.z(), r.v_cg.x(), r.pitch;
-      running.push_held(r.t, r.t + dt, state);
-      if (every_step && ctl) {
-        const VecX m = running.mean();
-        const double t1 = r.t + dt;
-        q = ctl->update(plan.reference(t1), {m[0], m[1], m[2]}, dt);
-        run.set_gait_target(gait_params(q, f));
-      }
-      vz_max = std::max(vz_max, std::abs(r.v_cg.z()));
-      th_min = std::min(th_min, r.pitch), th_max = std::max(th_max, r.pitch);
-    } while (run.steps_done() % run.steps_per_period() != 0);
-    if (!ok) break;
+      if (!run.step()) break;
+    }
+    pending = false;
+    const cp::StepReport& r = bird.report();
+    state << r.v_cg.z(), r.v_cg.x(), r.pitch;
+    running.push_held(r.t, r.t + dt, state);
+    if (every_step && ctl) {
+      const VecX m = running.mean();
+      const double t1 = r.t + dt;
+      q = ctl->update(plan.reference(t1), {m[0], m[1], m[2]}, dt);
+      run.set_gait_target(gait_params(q, f));
+    }
+    fp.vZ_abs_max = std::max(fp.vZ_abs_max, std::abs(r.v_cg.z()));
+    fp.pitch_min = std::min(fp.pitch_min, r.pitch), fp.pitch_max = std::max(fp.pitch_max, r.pitch);
+    if (run.steps_done() % run.steps_per_period() != 0) continue;
+    // The end of period k.
     fp.t_end = k * T;
-    fp.vZ_abs_max = vz_max, fp.pitch_min = th_min, fp.pitch_max = th_max;
     fp.mean = run.last_mean();
     fp.ref = plan.reference(fp.t_end);
     if (k == 1) out.ref = reference_of(run.result(), p);
@@ -176,14 +235,7 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
       // The hold: fixed-body Newton corrections of the gait towards zero mean force (the blend
       // of a correction overlaps the next period: no Broyden update from such periods).
       if (plan.hold_trim && k >= 2) {
-        if (!trim) {
-          fc::TrimControllerOptions o;
-          o.tolerance = VecX(3);
-          o.tolerance << 0.01 * out.ref.weight, 0.01 * out.ref.weight, 0.01;
-          o.max_step_rad = p.real("control.hold_max_step") * kDegToRad;
-          o.broyden = false;
-          trim = std::make_unique<fc::TrimController>(S, 1, force_target(out.ref), o);
-        }
+        if (!trim) make_trim();
         const VecX F = force_vector(fp.mean);
         if (!trim->converged(F)) {
           q = trim->correct(q, F);
@@ -248,17 +300,19 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
              fp.dF[0],
              fp.dF[1],
              fp.dF[2],
-             vz_max,
-             th_min * kRadToDeg,
-             th_max * kRadToDeg});
+             fp.vZ_abs_max,
+             fp.pitch_min * kRadToDeg,
+             fp.pitch_max * kRadToDeg});
     out.periods.push_back(fp);
+    ++k;
+    begin_period();
   }
   // A bird the loops did not hold is a failed run, not a result (its periods stay in the CSV).
   if (run.result().status != cp::Status::ok) {
-    const int k = int(out.periods.size()) + 1;
+    const int kf = int(out.periods.size()) + 1;
     throw RunError(run.steps_done(), "free flight",
-                   run.result().status_detail + " in period " + std::to_string(k) +
-                       (k > plan.hold_periods ? " (free)" : " (held)") +
+                   run.result().status_detail + " in period " + std::to_string(kf) +
+                       (kf > plan.hold_periods ? " (free)" : " (held)") +
                        ": the loops did not hold the bird; " + plan.series +
                        ".csv has the periods flown");
   }

@@ -25,6 +25,10 @@
 #include "flapsim/control/longitudinal.hpp"
 #include "flapsim/scenario/kind.hpp"
 
+namespace flapsim::coupling {
+class Archive;
+}
+
 namespace flapsim::cases {
 
 /// The keys of the free-flight kinds (besides the bird's groups): the controller (S, poles),
@@ -54,6 +58,9 @@ struct FlightPeriod {
   double vZ_abs_max = 0, pitch_min = 0, pitch_max = 0;
 };
 
+/// A period's row in a checkpoint (coupling/checkpoint.hpp).
+void visit(coupling::Archive& a, FlightPeriod& fp);
+
 struct FlightResult {
   std::vector<FlightPeriod> periods;
   coupling::RunResult run;
@@ -71,6 +78,13 @@ coupling::RunSpec flight_run_spec(const scenario::Params& p, const std::string& 
 /// Flies the plan (writes flight.csv, one row per period) and returns what it measured. Throws
 /// RunError (the run fails, naming the step and period) if the bird leaves the grid or tumbles:
 /// a flight the loops did not hold has no result.
+/// Checkpoints (spec.output.checkpoint_every, coupling::CoupledRun): each one also holds the
+/// loops' state between steps (CoupledRun::checkpoint_with): the period being flown and its
+/// row so far, the gait target, the hold's trim controller and the loops' integrators, the
+/// running mean of the every-step loops, the soft release's dampers, the periods flown and the
+/// controller's model; the body's motion (held, which coordinates are free), its dampers and
+/// the grid's offset are the bird's (CoupledBird::save). A resumed flight continues from the
+/// step its checkpoint followed, as the flight that was not stopped did.
 FlightResult fly(const scenario::Params& p, const coupling::RunSpec& spec, const FlightPlan& plan,
                  scenario::RunContext& ctx);
 

@@ -7,8 +7,13 @@
 // 4.2: sum tau q-dot, negative parts included); it contains what the feather dampers dissipate,
 // which is given apart, with the work done on the air. Outputs: power_table.csv,
 // power_table.md, plots/power_table.png. docs/control.md.
+// Checkpoints (output.checkpoint_every): the flight in progress writes its own
+// (checkpoint_timeseries_<tag>.bin, cases/flight.hpp); after each flight the entries of the
+// flights done go to checkpoint_power_table.bin and the flight's own is removed. A resumed table
+// takes the flights done from it and resumes the one in progress from its checkpoint.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -17,6 +22,8 @@
 
 #include "flapsim/cases/flight.hpp"
 #include "flapsim/core/error.hpp"
+#include "flapsim/coupling/checkpoint.hpp"
+#include "flapsim/io/checkpoint.hpp"
 #include "flapsim/io/output.hpp"
 
 namespace flapsim::cases {
@@ -61,6 +68,54 @@ struct Entry {
   double COT() const { return mean.P / (W * V); }
 };
 
+const char* const kTableCheckpoint = "checkpoint_power_table.bin";
+
+/// The entries of the flights done, as checkpoint_power_table.bin (replaced atomically).
+void save_table(const std::vector<Entry>& table, io::Output& out) {
+  const std::string path = out.path(kTableCheckpoint);
+  auto w = io::CheckpointWriter::to_file(path, out.program(), out.scenario_hash());
+  w.i64("table/entries", std::int64_t(table.size()));
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    Entry e = table[i];
+    const std::string name = "table/" + std::to_string(i);
+    cp::Archive a;
+    a(e.V), a(e.trimmed), a(e.W);
+    cp::visit(a, e.mean);
+    a.save(w, name + "/values");
+    w.str(name + "/stall", e.stall);
+    w.str(name + "/detail", e.detail);
+  }
+  w.commit(path);
+}
+
+/// The entries of a resumed table (none without its checkpoint). InputError for a checkpoint of
+/// another flapsim or scenario, or a damaged one.
+std::vector<Entry> load_table(io::Output& out) {
+  const std::string path = out.path(kTableCheckpoint);
+  if (!std::filesystem::exists(path)) return {};
+  const io::CheckpointReader r = io::CheckpointReader::open(path);
+  if ((!out.program().empty() && r.program() != out.program()) ||
+      r.scenario_hash() != out.scenario_hash())
+    throw InputError(path, "written by " + r.program() +
+                               " for another scenario or flapsim than this run's: a run resumes "
+                               "only with its own (run it again without --resume)");
+  const std::int64_t n = r.i64_1("table/entries");
+  if (n < 0 || n > 1000000) throw InputError(path, "checkpoint: bad number of table entries");
+  std::vector<Entry> table(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    Entry& e = table[i];
+    const std::string name = "table/" + std::to_string(i);
+    cp::Archive a(r, name + "/values");
+    a(e.V), a(e.trimmed), a(e.W);
+    cp::visit(a, e.mean);
+    a.done();
+    e.stall = r.str(name + "/stall");
+    e.detail = r.str(name + "/detail");
+  }
+  out.summary()["resumed"]["power_table"] = {{"flights_done", n}};
+  return table;
+}
+
 void run_power_table(const Params& p, scenario::RunContext& ctx) {
   std::vector<std::string> models;
   if (p.string("power.stall") != "quasi-steady") models.push_back("separation-lag");
@@ -69,6 +124,10 @@ void run_power_table(const Params& p, scenario::RunContext& ctx) {
   const int free = static_cast<int>(p.integer("power.free_periods"));
   const int nchk = std::min<int>(static_cast<int>(p.integer("power.check_periods")), free);
   const double tol = p.real("tolerance.velocity");
+  const bool checkpoints = p.integer("output.checkpoint_every") > 0;
+  const std::vector<Entry> done = ctx.out.resuming() ? load_table(ctx.out) : std::vector<Entry>{};
+  if (done.size() > models.size() * p.reals("power.speeds").size())
+    throw InputError(ctx.out.path(kTableCheckpoint), "checkpoint: more flights than the table's");
   std::vector<Entry> table;
   for (const std::string& model : models)
     for (double V : p.reals("power.speeds")) {
@@ -77,6 +136,16 @@ void run_power_table(const Params& p, scenario::RunContext& ctx) {
       q.set("polar.stall", model, "power-table");
       char tag[64];
       std::snprintf(tag, sizeof tag, "%s_%gms", model == "quasi-steady" ? "qs" : "lag", V);
+      const std::string series = std::string("timeseries_") + tag;
+      const std::string flight_checkpoint = ctx.out.path(cp::checkpoint_file(series));
+      if (table.size() < done.size()) {  // done before the run was stopped
+        const Entry& e = done[table.size()];
+        if (e.stall != model || e.V != V)
+          throw InputError(ctx.out.path(kTableCheckpoint), "checkpoint: another table's flights");
+        table.push_back(e);
+        std::filesystem::remove(flight_checkpoint);  // left if the run stopped right after it
+        continue;
+      }
       FlightPlan plan;
       plan.hold_periods = hold;
       plan.hold_trim = q.boolean("control.hold_trim");
@@ -86,7 +155,7 @@ void run_power_table(const Params& p, scenario::RunContext& ctx) {
       plan.reference = [theta_ref](double) { return control::LongitudinalState{0, 0, theta_ref}; };
       cp::RunSpec spec = flight_run_spec(q, std::string("power-table ") + tag, plan.periods);
       spec.output.full = false;  // the means are the result
-      spec.output.series = std::string("timeseries_") + tag;
+      spec.output.series = series;
       spec.diagnostics = {};
       const FlightResult f = fly(q, spec, plan, ctx);
       Entry e;
@@ -101,6 +170,10 @@ void run_power_table(const Params& p, scenario::RunContext& ctx) {
       e.trimmed = flew && vmax <= tol;
       e.detail = flew ? fmt("largest mean speed %.3g m/s", vmax) : f.run.status_detail;
       table.push_back(e);
+      if (checkpoints) {  // the flight is in the table's checkpoint: its own is not needed
+        save_table(table, ctx.out);
+        std::filesystem::remove(flight_checkpoint);
+      }
     }
 
   // The table: CSV, markdown, summary; the allometric values of table 2 for the bird's mass.
@@ -186,6 +259,7 @@ FLAPSIM_REGISTER_KIND(power_table, [] {
   k.validation = true;
   power_keys(k.schema);
   k.run = run_power_table;
+  k.resumable = true;
   k.plan = [](const Params& p) {
     return coupled_plan(p,
                         int(p.integer("control.hold_periods") + p.integer("power.free_periods")));

@@ -148,6 +148,7 @@ FLAPSIM_REGISTER_KIND(ibis_speed_step, [] {
   k.validation = true;
   speed_step_keys(k.schema);
   k.run = run_ibis_speed_step;
+  k.resumable = true;
   k.plan = [](const Params& p) {
     return coupled_plan(p, int(std::lround(p.real("speed.t_end") * p.real("gait.f"))));
   };

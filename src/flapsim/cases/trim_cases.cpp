@@ -141,6 +141,7 @@ FLAPSIM_REGISTER_KIND(ibis_trim, [] {
   k.validation = true;
   trim_keys(k.schema);
   k.run = run_ibis_trim;
+  k.resumable = true;
   k.plan = [](const Params& p) {
     return coupled_plan(p, int(p.integer("control.hold_periods") + p.integer("trim.free_periods")));
   };

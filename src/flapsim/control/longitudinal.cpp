@@ -33,4 +33,9 @@ VecX LongitudinalController::update(const LongitudinalState& reference,
                                      model_.pitch_index);
 }
 
+void LongitudinalController::restore(const State& s) {
+  z_.restore(s.z), x_.restore(s.x), theta_.restore(s.theta);
+  dF_ = s.dF;
+}
+
 }  // namespace flapsim::control

@@ -44,6 +44,14 @@ class LongitudinalController {
   const Vec3& force_demand() const { return dF_; }
   const LongitudinalModel& model() const { return model_; }
 
+  /// What update() changes (checkpoints): the three loops and the last demand.
+  struct State {
+    Pid::State z, x, theta;
+    Vec3 dF = Vec3::Zero();  ///< N, N, N m
+  };
+  State state() const { return {z_.state(), x_.state(), theta_.state(), dF_}; }
+  void restore(const State& s);
+
  private:
   LongitudinalModel model_;
   Pid z_, x_, theta_;

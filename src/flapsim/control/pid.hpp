@@ -44,6 +44,19 @@ class Pid {
   /// Sets the integral (e.g. to start at a trim output) and forgets the last error.
   void reset(double integral = 0);
 
+  /// What update() changes (checkpoints): restore(state()) on a Pid of the same gains
+  /// continues exactly like this one.
+  struct State {
+    double integral = 0;  ///< int e dt (error unit times s)
+    double last_error = 0;
+    bool started = false;  ///< last_error is a sample (the derivative has a difference)
+    double out = 0;        ///< the last output
+  };
+  State state() const { return {integral_, last_error_, started_, out_}; }
+  void restore(const State& s) {
+    integral_ = s.integral, last_error_ = s.last_error, started_ = s.started, out_ = s.out;
+  }
+
  private:
   PidGains g_;
   double integral_ = 0;

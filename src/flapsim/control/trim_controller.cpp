@@ -61,4 +61,12 @@ VecX TrimController::move_held(const VecX& q, double value) const {
   return next + free_step(F_target_ - F_pred);
 }
 
+void TrimController::restore(const State& s) {
+  const bool sized =
+      s.J.rows() == J_.rows() && s.J.cols() == J_.cols() &&
+      (!s.have_last || (s.q_last.size() == J_.cols() && s.F_last.size() == J_.rows()));
+  if (!sized) throw std::invalid_argument("TrimController::restore: a state of other sizes");
+  J_ = s.J, have_last_ = s.have_last, q_last_ = s.q_last, F_last_ = s.F_last, updates_ = s.updates;
+}
+
 }  // namespace flapsim::control

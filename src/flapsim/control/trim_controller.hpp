@@ -48,6 +48,18 @@ class TrimController {
   int held() const { return held_; }
   int broyden_updates() const { return updates_; }
 
+  /// What observe() changes (checkpoints): restore(state()) on a controller built from the same
+  /// S, held parameter, target and options continues exactly like this one.
+  struct State {
+    MatX J;  ///< the Jacobian, as corrected so far
+    bool have_last = false;
+    VecX q_last, F_last;  ///< the last observation (rad; the outputs' units)
+    int updates = 0;      ///< Broyden updates made
+  };
+  State state() const { return {J_, have_last_, q_last_, F_last_, updates_}; }
+  /// Throws std::invalid_argument if the sizes are not this controller's.
+  void restore(const State& s);
+
  private:
   VecX free_step(const VecX& residual) const;  // J_ff^-1 residual, limited to the trust region
   MatX J_;

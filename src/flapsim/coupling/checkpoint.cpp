@@ -1,6 +1,7 @@
 #include "flapsim/coupling/checkpoint.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "flapsim/core/error.hpp"
 #include "flapsim/coupling/run.hpp"
@@ -12,6 +13,9 @@ namespace flapsim::coupling {
 
 Archive::Archive(const io::CheckpointReader& r, const std::string& name)
     : reading_(true), v_(r.f64(name)), where_(r.where() + " [" + name + "]") {}
+
+Archive::Archive(std::vector<double> values, std::string where)
+    : reading_(true), v_(std::move(values)), where_(std::move(where)) {}
 
 void Archive::fail(const std::string& what) const {
   throw InputError(where_, "checkpoint: " + what);
@@ -176,6 +180,29 @@ void visit(Archive& a, control::PeriodAverage& p) {
     p.restore(static_cast<PA::Form>(form), std::deque<PA::Sample>(v.begin(), v.end()));
   }
 }
+
+void visit(Archive& a, control::Pid::State& s) {
+  a(s.integral), a(s.last_error), a(s.started), a(s.out);
+}
+
+void visit(Archive& a, control::LongitudinalController::State& s) {
+  visit(a, s.z), visit(a, s.x), visit(a, s.theta);
+  a(s.dF);
+}
+
+void visit(Archive& a, control::TrimController::State& s) {
+  a(s.J), a(s.have_last), a(s.q_last), a(s.F_last), a(s.updates);
+}
+
+void visit(Archive& a, control::PidGains& g) { a(g.kp), a(g.ki), a(g.kd); }
+
+void visit(Archive& a, control::LongitudinalModel& m) {
+  a(m.S), a(m.S_pinv), a(m.q_eq);
+  visit(a, m.z), visit(a, m.x), visit(a, m.theta);
+  a(m.pitch_index), a(m.compensate_pitch);
+}
+
+void visit(Archive& a, control::LongitudinalState& s) { a(s.v_z), a(s.v_x), a(s.theta); }
 
 void visit(Archive& a, vpm::Diagnostics& d) {
   a(d.step), a(d.t), a(d.total_vorticity), a(d.linear_impulse), a(d.angular_impulse);

@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "flapsim/bird/gait.hpp"
+#include "flapsim/control/longitudinal.hpp"
 #include "flapsim/control/period_average.hpp"
+#include "flapsim/control/trim_controller.hpp"
 #include "flapsim/core/types.hpp"
 #include "flapsim/geometry/lifting_line.hpp"
 #include "flapsim/geometry/wing_contour.hpp"
@@ -39,6 +41,8 @@ class Archive {
   Archive() = default;  ///< writing
   /// Reading the values of block `name` of r.
   Archive(const io::CheckpointReader& r, const std::string& name);
+  /// Reading values taken from a checkpoint earlier; where names them in errors.
+  Archive(std::vector<double> values, std::string where);
   bool reading() const { return reading_; }
 
   void operator()(double& x);
@@ -70,6 +74,8 @@ class Archive {
 
   /// Writing: the values, as block `name` of w.
   void save(io::CheckpointWriter& w, const std::string& name) const { w.f64(name, v_); }
+  /// Writing: the values so far.
+  const std::vector<double>& values() const { return v_; }
   /// Reading: throws InputError unless every value was used.
   void done() const;
 
@@ -102,6 +108,13 @@ void visit(Archive& a, bird::Gait::State& s);
 void visit(Archive& a, control::PeriodAverage::Sample& s);
 /// A PeriodAverage's window (its period is the run's).
 void visit(Archive& a, control::PeriodAverage& p);
+/// The controllers' states (control/): what their updates change, not their gains.
+void visit(Archive& a, control::Pid::State& s);
+void visit(Archive& a, control::LongitudinalController::State& s);
+void visit(Archive& a, control::TrimController::State& s);
+void visit(Archive& a, control::PidGains& g);
+void visit(Archive& a, control::LongitudinalModel& m);
+void visit(Archive& a, control::LongitudinalState& s);
 void visit(Archive& a, vpm::Diagnostics& d);
 /// The numbers of a step's report (not its status text).
 void visit(Archive& a, StepReport& r);

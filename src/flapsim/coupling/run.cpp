@@ -232,9 +232,12 @@ CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progr
 
 // ---- checkpoint -----------------------------------------------------------------------------
 
+std::string checkpoint_file(const std::string& series) {
+  return series == "timeseries" ? "checkpoint.bin" : "checkpoint_" + series + ".bin";
+}
+
 std::string CoupledRun::checkpoint_path() const {
-  const std::string& s = spec_.output.series;
-  return out_.path(s == "timeseries" ? "checkpoint.bin" : "checkpoint_" + s + ".bin");
+  return out_.path(checkpoint_file(spec_.output.series));
 }
 
 void CoupledRun::visit_state(Archive& a) {
@@ -262,6 +265,11 @@ void CoupledRun::write_checkpoint() {
   a.save(w, "run/scalars");
   w.str("run/snapshots", snaps_.dump());
   bird_.save(w, "run/");
+  if (driver_) {
+    Archive d;
+    driver_(d);
+    d.save(w, "run/driver");
+  }
   if (cv_) cv_->save(w);
   if (frozen_) save(w, "run/frozen/", *frozen_);
   out_.save(w);
@@ -287,6 +295,7 @@ void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
   }
   if (!snaps_.is_array()) throw InputError(r.where(), "checkpoint: bad wing snapshots");
   bird_.load(r, "run/");
+  if (r.has("run/driver")) driver_saved_ = r.f64("run/driver");
   if (cv_) cv_->load(r);
   if (frozen_) load(r, "run/frozen/", *frozen_);
   res_.resumed_from_step = i_;
@@ -296,6 +305,18 @@ void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
 }
 
 CoupledRun::~CoupledRun() = default;
+
+bool CoupledRun::checkpoint_with(std::function<void(Archive&)> visit) {
+  driver_ = std::move(visit);
+  if (!resumed()) return false;
+  if (!driver_saved_)
+    throw InputError(checkpoint_path(), "checkpoint: no state of the run's controller");
+  Archive a(std::move(*driver_saved_), checkpoint_path() + " [run/driver]");
+  driver_saved_.reset();
+  driver_(a);
+  a.done();
+  return true;
+}
 
 void CoupledRun::set_gait_target(const bird::GaitParams& p) {
   bird_.set_gait_target(bird_.state().t, p);

@@ -23,7 +23,9 @@
 
 #include <array>
 #include <chrono>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -206,6 +208,17 @@ class CoupledRun {
   /// What the run has measured so far (completed by finish()).
   const RunResult& result() const { return res_; }
 
+  /// A driver's own state in the run's checkpoints (a controller's loops and records): visit(a)
+  /// runs with a writing Archive whenever a checkpoint is written, inside step(), before the
+  /// driver has seen that step's report; and, if the run resumed, once now with a reading
+  /// Archive on the state its checkpoint holds (InputError if it holds none), so that the
+  /// driver then handles the report of the step the checkpoint followed (bird().report()) as
+  /// the run that was not stopped did. Returns true when it restored. Call once, before the
+  /// first step.
+  bool checkpoint_with(std::function<void(Archive&)> visit);
+  /// The run continues from a checkpoint (bird, flow, records and outputs restored).
+  bool resumed() const { return res_.resumed_from_step >= 0; }
+
   /// Ends the run: closes the control-volume record (one extra step, not part of the run),
   /// writes the end-of-run outputs and returns the result. Once only.
   RunResult finish();
@@ -234,8 +247,14 @@ class CoupledRun {
   std::string checkpoint_path() const;
   void write_checkpoint();
   void load_checkpoint(const io::CheckpointReader& r);
-  void visit_state(Archive& a);  // the run's own scalars and records
+  void visit_state(Archive& a);                      // the run's own scalars and records
+  std::function<void(Archive&)> driver_;             // checkpoint_with
+  std::optional<std::vector<double>> driver_saved_;  // its state in the checkpoint resumed
 };
+
+/// The checkpoint file of a run whose per-step CSV is `series` (OutputSpec::series), relative to
+/// its output folder: checkpoint.bin for "timeseries", checkpoint_<series>.bin otherwise.
+std::string checkpoint_file(const std::string& series);
 
 /// Runs spec.periods periods. Bird leaving the grid or tumbling ends the run early with that
 /// status (not an exception). Throws InputError for a bad spec, RunError for a failed step.
