@@ -16,4 +16,8 @@ if(TARGET flapsim)
   add_test(NAME app.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh
     $<TARGET_FILE:flapsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(app.resume PROPERTIES LABELS unit TIMEOUT 300)
+  # The same for the free-flight kinds: ibis-trim and a two-flight power-table.
+  add_test(NAME app.resume.flight COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_flight_test.sh
+    $<TARGET_FILE:flapsim> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app.resume.flight PROPERTIES LABELS unit TIMEOUT 300)
 endif()

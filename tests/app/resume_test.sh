@@ -22,60 +22,30 @@ start() { "$exe" run scenarios/default.toml "${args[@]}" --out "$1" > "$1.log" 2
 "$exe" run scenarios/default.toml "${args[@]}" --out "$tmp/ref" > "$tmp/ref.log" 2>&1 ||
   { cat "$tmp/ref.log"; exit 1; }
 
-wait_checkpoint() {  # until run $1 (process $2) has written its first checkpoint (120 s at most)
-  for _ in $(seq 2400); do
-    [[ -f "$1/checkpoint.bin" ]] && return 0
-    kill -0 "$2" 2> /dev/null || break
-    sleep 0.05
-  done
-  echo "no checkpoint in $1"; cat "$1.log"; exit 1
-}
-
-compare() {  # the outputs of $1 and the reference
-  for f in timeseries.csv line_points.csv wake_top.csv wake_side.csv wing_snapshots.json \
-           fields/lines.pvd fields/wake.pvd fields/wake_final.pvd; do
-    cmp -s "$tmp/ref/$f" "$1/$f" || { echo "$1/$f differs from the uninterrupted run's"; exit 1; }
-  done
-  /usr/bin/python3 - "$tmp/ref/summary.json" "$1/summary.json" <<'PY'
-import json, sys
-# Fields that legitimately differ: wall-clock times and dates, the file the scenario was read
-# from (the resumed run reads OUT/scenario.resolved.toml), the record of the resumption.
-skip = ("wall", "times", "started_utc", "scenario_file", "cost_share", "resumed", "checkpoint")
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if not any(s in k for s in skip)}
-    return [strip(v) for v in x] if isinstance(x, list) else x
-a, b = (strip(json.load(open(p))) for p in sys.argv[1:3])
-assert a["status"] == "ok", a["status"]
-assert a == b, "summary.json numbers differ from the uninterrupted run's"
-PY
-}
+source "$(dirname "$0")/resume_lib.sh"
+files=(timeseries.csv line_points.csv wake_top.csv wake_side.csv wing_snapshots.json
+       fields/lines.pvd fields/wake.pvd fields/wake_final.pvd)
 
 # 1. SIGKILL at a random moment after the first checkpoint (the run takes ~7 s; the first
 #    checkpoint comes after ~2 s), then --resume.
 out="$tmp/kill"
 start "$out"
-wait_checkpoint "$out" "$pid"
+wait_file "$out" "$pid" checkpoint.bin
 sleep "0.$((RANDOM % 10))$((RANDOM % 10))"
-kill -9 "$pid" 2> /dev/null || true
-set +e; wait "$pid"; set -e
+stop_kill "$pid"
 rows=$(wc -l < "$out/timeseries.csv")
-"$exe" run --resume "$out" --no-plots --quiet -j 1 > "$out.resume.log" 2>&1 ||
-  { cat "$out.resume.log"; exit 1; }
-compare "$out"
+resume "$out"
+compare "$out" "$tmp/ref" "${files[@]}"
 echo "kill -9 after $((rows - 1)) rows, resumed: outputs and summary bit-identical: ok"
 
 # 2. SIGTERM in mid-period: a checkpoint of the step reached, exit 143, then --resume.
 out="$tmp/term"
 start "$out"
-wait_checkpoint "$out" "$pid"
+wait_file "$out" "$pid" checkpoint.bin
 sleep 0.5
-kill -TERM "$pid"
-set +e; wait "$pid"; rc=$?; set -e
-[[ $rc -eq 143 ]] || { echo "SIGTERM: exit $rc"; cat "$out.log"; exit 1; }
-"$exe" run --resume "$out" --no-plots --quiet -j 1 > "$out.resume.log" 2>&1 ||
-  { cat "$out.resume.log"; exit 1; }
-compare "$out"
+stop_term "$out" "$pid"
+resume "$out"
+compare "$out" "$tmp/ref" "${files[@]}"
 echo "SIGTERM, resumed from the step reached: bit-identical: ok"
 
 refused() {  # --resume $1 must exit 2 with a message matching $2, leaving summary.json alone

@@ -159,6 +159,8 @@ struct StepReport {
   std::string status_detail;  ///< quantity that failed, if any
 };
 
+struct BirdCheckpoint;  // step_checkpoint.cpp
+
 class CoupledBird {
  public:
   explicit CoupledBird(const CouplingOptions& o);  ///< settles the feathers at t = 0
@@ -230,6 +232,10 @@ class CoupledBird {
   void load_the_feathers();                                            ///< 7
   void advance_multibody();                                            ///< 8
   void advance_flow();                                                 ///< 9
+  /// The members a step changes, each with its field of the checkpoint's copy, in one order:
+  /// f(member, field) for each, for save and load alike (step_checkpoint.cpp).
+  template <class Self, class F>
+  static void each_saved(Self& bird, BirdCheckpoint& c, F&& f);
 
   CouplingOptions o_;
   bird::Bird bird_;

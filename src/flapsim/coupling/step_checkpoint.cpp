@@ -8,16 +8,16 @@
 
 namespace flapsim::coupling {
 
-namespace {
-
-/// The fields of a CoupledBird that steps change, in one order for writing and reading.
-struct BirdState {
+/// The fields of a CoupledBird that steps change (CoupledBird::each_saved pairs them with its
+/// members), in one order for writing and reading.
+struct BirdCheckpoint {
+  explicit BirdCheckpoint(const multibody::Data& d0) : d{d0, d0} {}
   BodyMotion body;
   std::array<double, 6> body_q0{}, damping{}, damping_rate{};
   double body_t0 = 0;
   bird::Gait::State gait;
   multibody::State s;
-  std::vector<multibody::Data> d;  // d_, d_lines_
+  std::array<multibody::Data, 2> d;  // d_, d_lines_
   std::array<geometry::WingContour, 2> contour_prev;
   multibody::Loads loads;
   std::vector<liftingline::Line> lines;
@@ -30,7 +30,20 @@ struct BirdState {
   long n = 0;
 };
 
-void visit(Archive& a, BirdState& b) {
+// The gait (its state() and restore()) and the lines (only what carries over:
+// visit(Archive&, Line&)) are copied apart.
+template <class Self, class F>
+void CoupledBird::each_saved(Self& b, BirdCheckpoint& c, F&& f) {
+  f(b.body_, c.body), f(b.body_q0_, c.body_q0), f(b.body_damping_, c.damping);
+  f(b.body_damping_rate_, c.damping_rate), f(b.body_t0_, c.body_t0), f(b.s_, c.s);
+  f(b.d_, c.d[0]), f(b.d_lines_, c.d[1]), f(b.contour_prev_, c.contour_prev), f(b.loads_, c.loads);
+  f(b.line_, c.line), f(b.prev_, c.prev), f(b.baseline_, c.baseline), f(b.times_, c.times);
+  f(b.cog0_, c.cog0), f(b.shift_, c.shift), f(b.r_, c.r), f(b.n_, c.n);
+}
+
+namespace {
+
+void visit(Archive& a, BirdCheckpoint& b) {
   for (int i = 0; i < 6; ++i) {
     int role = static_cast<int>(b.body.role[i]);
     a(role);
@@ -53,28 +66,16 @@ void visit(Archive& a, BirdState& b) {
   a(b.n);
 }
 
+const auto copy_out = [](const auto& member, auto& field) { field = member; };
+const auto copy_in = [](auto& member, const auto& field) { member = field; };
+
 }  // namespace
 
 void CoupledBird::save(io::CheckpointWriter& w, const std::string& prefix) const {
-  BirdState b{body_,
-              body_q0_,
-              body_damping_,
-              body_damping_rate_,
-              body_t0_,
-              gait_.state(),
-              s_,
-              {d_, d_lines_},
-              contour_prev_,
-              loads_,
-              lines_,
-              line_,
-              prev_,
-              baseline_,
-              times_,
-              cog0_,
-              shift_,
-              r_,
-              n_};
+  BirdCheckpoint b(d_);
+  each_saved(*this, b, copy_out);
+  b.gait = gait_.state();
+  b.lines = lines_;
   Archive a;
   visit(a, b);
   a.save(w, prefix + "bird");
@@ -86,31 +87,16 @@ void CoupledBird::load(const io::CheckpointReader& r, const std::string& prefix)
   // multibody workspaces are read into copies of this bird's (their solver scratch is sized
   // for its model), so a change of the model's roles reads them again after it.
   auto read = [&] {
-    BirdState b{body_,
-                body_q0_,
-                body_damping_,
-                body_damping_rate_,
-                body_t0_,
-                gait_.state(),
-                s_,
-                {d_, d_lines_},
-                contour_prev_,
-                loads_,
-                lines_,
-                line_,
-                prev_,
-                baseline_,
-                times_,
-                cog0_,
-                shift_,
-                r_,
-                n_};
+    BirdCheckpoint b(d_);
+    each_saved(*this, b, copy_out);
+    b.gait = gait_.state();
+    b.lines = lines_;
     Archive a(r, prefix + "bird");
     visit(a, b);
     a.done();
     return b;
   };
-  BirdState b = read();
+  BirdCheckpoint b = read();
   const vpm::VpmState flow = load_vpm(r, prefix + "flow/");
   auto bad = [&](const std::string& what) {
     throw InputError(r.where(), "checkpoint: bird state: " + what);
@@ -137,17 +123,8 @@ void CoupledBird::load(const io::CheckpointReader& r, const std::string& prefix)
     set_body_motion(b.body);
     b = read();
   }
-  body_ = b.body;
-  body_q0_ = b.body_q0;
-  body_damping_ = b.damping;
-  body_damping_rate_ = b.damping_rate;
-  body_t0_ = b.body_t0;
+  each_saved(*this, b, copy_in);
   gait_.restore(b.gait);
-  s_ = b.s;
-  d_ = b.d[0];
-  d_lines_ = b.d[1];
-  contour_prev_ = b.contour_prev;
-  loads_ = b.loads;
   for (int side = 0; side < 2; ++side) {
     liftingline::Line& L = lines_[side];
     const liftingline::Line& S = b.lines[side];
@@ -157,14 +134,6 @@ void CoupledBird::load(const io::CheckpointReader& r, const std::string& prefix)
     L.gamma = S.gamma;
     L.attachment = S.attachment;
   }
-  line_ = b.line;
-  prev_ = b.prev;
-  baseline_ = b.baseline;
-  times_ = b.times;
-  cog0_ = b.cog0;
-  shift_ = b.shift;
-  r_ = b.r;
-  n_ = b.n;
 }
 
 }  // namespace flapsim::coupling
