@@ -27,6 +27,11 @@ TEST(VpmMemory, EstimateFollowsTheSolversBuffers) {
   VpmOptions q = o;
   q.bc[2] = Boundary::Periodic;
   EXPECT_LT(estimate_memory(q).poisson_bytes, e.poisson_bytes);
+  // Checkpoints: two copies of the flow state, 14 values per node each.
+  EXPECT_EQ(e.checkpoint_bytes, 0.0);
+  const MemoryEstimate c = estimate_memory(o, true);
+  EXPECT_EQ(c.checkpoint_bytes, 2 * 14 * 8 * e.nodes);
+  EXPECT_EQ(c.total(), e.total() + c.checkpoint_bytes);
 }
 
 TEST(VpmMemory, AGridThatCannotFitIsRefusedBeforeAllocating) {

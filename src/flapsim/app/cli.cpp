@@ -61,9 +61,11 @@ Exit codes:
      its outputs hold every step until then, summary.json says "status": "interrupted" with the
      step and time reached; a second signal ends it at once)
 
-Checkpoint and resume (kinds with output.checkpoint_every, e.g. ibis-fixed): every that many
-periods the whole state goes to OUT/checkpoint.bin (replaced atomically: a kill at any moment
-leaves the last one valid; SIGINT/SIGTERM also write one at the step reached). `flapsim run
+Checkpoint and resume (kinds with output.checkpoint_every: ibis-fixed, ibis-trim,
+ibis-speed-step, power-table): every that many periods the whole state, the flight controller's
+included, goes to OUT/checkpoint.bin (power-table: checkpoint_timeseries_TAG.bin for the flight
+in progress, checkpoint_power_table.bin for the flights done), replaced atomically: a kill at
+any moment leaves the last one valid; SIGINT/SIGTERM also write one at the step reached. `flapsim run
 --resume OUT` continues from it with the same flapsim and OUT/scenario.resolved.toml, truncates
 the time series and VTK collections back to it and appends: the results are bit-identical to
 a run that was not stopped (same thread count). Another version's or scenario's checkpoint, or
@@ -203,6 +205,11 @@ void print_plan(const nlohmann::json& j) {
   if (j.contains("memory_estimate_B")) {
     std::snprintf(buf, sizeof buf, "  memory     about %.3g GiB", gib(j["memory_estimate_B"]));
     std::cout << buf;
+    if (j.contains("memory_checkpoint_B")) {
+      std::snprintf(buf, sizeof buf, ", %.3g GiB of it for checkpoints",
+                    gib(j["memory_checkpoint_B"]));
+      std::cout << buf;
+    }
     if (j.contains("memory_available_B")) {
       std::snprintf(buf, sizeof buf, " (%.3g GiB available)", gib(j["memory_available_B"]));
       std::cout << buf;

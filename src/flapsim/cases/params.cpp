@@ -388,12 +388,15 @@ nlohmann::json coupled_plan(const scenario::Params& p, int periods) {
   if (p.values().count("wake.cv_box")) boxes = diagnostics_from(p).cv_boxes;
   const coupling::CouplingOptions o =
       coupling::apply(coupling_from(p), r, coupling::holding_boxes(domain_from(p), boxes, r.h));
-  const vpm::MemoryEstimate e = vpm::estimate_memory(o.vpm);
+  const bool checkpoints =
+      p.values().count("output.checkpoint_every") && p.integer("output.checkpoint_every") > 0;
+  const vpm::MemoryEstimate e = vpm::estimate_memory(o.vpm, checkpoints);
   const long spp = std::lround(1.0 / (o.gait.f * o.dt));
   nlohmann::json j{{"grid", o.vpm.grid.n},          {"nodes", e.nodes},
                    {"h_m", o.vpm.grid.h},           {"dt_s", o.dt},
                    {"steps_per_period", spp},       {"steps", spp * periods},
                    {"memory_estimate_B", e.total()}};
+  if (checkpoints) j["memory_checkpoint_B"] = e.checkpoint_bytes;
   if (const auto a = vpm::available_memory_bytes()) j["memory_available_B"] = *a;
   return j;
 }

@@ -21,6 +21,7 @@
 #include "flapsim/io/interrupt.hpp"
 #include "flapsim/io/output.hpp"
 #include "flapsim/liftingline/line.hpp"
+#include "flapsim/vpm/memory.hpp"
 #include "flapsim/vpm/solver.hpp"
 #include "flapsim/wake/frozen_wake.hpp"
 
@@ -180,13 +181,31 @@ class CvRecorder {
   double rho_ = 0;
 };
 
+namespace {
+
+/// The run's options (apply); with checkpoints, its memory checked again with their copies of
+/// the flow counted (vpm/memory.hpp), before the flow is allocated.
+CouplingOptions run_options(const RunSpec& spec) {
+  CouplingOptions o =
+      apply(spec.model, spec.resolution,
+            holding_boxes(spec.domain, spec.diagnostics.cv_boxes, spec.resolution.h));
+  if (spec.output.checkpoint_every > 0)
+    vpm::check_memory(o.vpm, "resolution.h",
+                      "raise resolution.h, or shrink the domain (domain.front, domain.half_width, "
+                      "domain.half_height, wake.periods), or write no checkpoints "
+                      "(output.checkpoint_every = 0)",
+                      true);
+  return o;
+}
+
+}  // namespace
+
 CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progress)
     : spec_(spec),
       out_(out),
       progress_(progress),
       w0_(std::chrono::steady_clock::now()),
-      o_(apply(spec.model, spec.resolution,
-               holding_boxes(spec.domain, spec.diagnostics.cv_boxes, spec.resolution.h))),
+      o_(run_options(spec)),
       bird_(o_),
       T_(1.0 / o_.gait.f),
       spp_(std::lround(T_ / o_.dt)),

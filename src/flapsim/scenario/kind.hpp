@@ -59,7 +59,8 @@ struct Kind {
   std::function<std::string(const Params&)> export_mjcf;
   /// Optional: the size of the run without running it, as printed by `flapsim check` (for a
   /// flow run: "grid" [n0, n1, n2], "nodes", "h_m", "dt_s", "steps", "memory_estimate_B",
-  /// "memory_available_B"). Throws InputError like the run would for input it cannot run.
+  /// "memory_checkpoint_B" (its part for checkpoints, if on), "memory_available_B"). Throws
+  /// InputError like the run would for input it cannot run.
   std::function<nlohmann::json(const Params&)> plan;
   /// The kind writes checkpoints (key output.checkpoint_every) that `flapsim run --resume OUT`
   /// continues from; other kinds refuse --resume.

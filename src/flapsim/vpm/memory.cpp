@@ -11,7 +11,7 @@
 
 namespace flapsim::vpm {
 
-MemoryEstimate estimate_memory(const VpmOptions& o) {
+MemoryEstimate estimate_memory(const VpmOptions& o, bool checkpoints) {
   MemoryEstimate e;
   double M[3], n[3];
   for (int a = 0; a < 3; ++a) {
@@ -25,6 +25,7 @@ MemoryEstimate estimate_memory(const VpmOptions& o) {
   e.field_bytes = 31 * 8 * e.nodes;
   e.particle_bytes = (19 * 8 + 21) * e.nodes;
   e.program_bytes = 64.0 * 1024 * 1024;
+  if (checkpoints) e.checkpoint_bytes = 2 * 14 * 8 * e.nodes;
   return e;
 }
 
@@ -71,16 +72,19 @@ std::string format_bytes(double b) {
   return buf;
 }
 
-void check_memory(const VpmOptions& o, const std::string& where, const std::string& advice) {
-  const MemoryEstimate e = estimate_memory(o);
+void check_memory(const VpmOptions& o, const std::string& where, const std::string& advice,
+                  bool checkpoints) {
+  const MemoryEstimate e = estimate_memory(o, checkpoints);
   const auto avail = available_memory_bytes();
   const bool too_many_nodes = e.nodes > 4e9;  // beyond the grid's int indices
   if (!too_many_nodes && (!avail || e.total() <= *avail)) return;
   std::ostringstream os;
   os.precision(4);
   os << "the flow grid of " << o.grid.n[0] << " x " << o.grid.n[1] << " x " << o.grid.n[2] << " = "
-     << e.nodes << " nodes (h = " << o.grid.h << " m) needs about " << format_bytes(e.total());
-  if (avail) os << " of memory, and " << format_bytes(*avail) << " are available";
+     << e.nodes << " nodes (h = " << o.grid.h << " m) needs about " << format_bytes(e.total())
+     << " of memory";
+  if (checkpoints) os << " (" << format_bytes(e.checkpoint_bytes) << " of it for checkpoints)";
+  if (avail) os << ", and " << format_bytes(*avail) << " are available";
   if (too_many_nodes) os << "; more than 4e9 nodes cannot be indexed";
   os << ": " << advice;
   throw InputError(where, os.str());
