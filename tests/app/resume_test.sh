@@ -4,7 +4,8 @@
 # with `flapsim run --resume`, end with timeseries.csv, the other outputs and the numbers of
 # summary.json bit-identical to a run that was not stopped (same thread count). A damaged
 # checkpoint, one of another flapsim version or another scenario, and a kind without
-# checkpoints are refused with exit 2, the folder left as it was.
+# checkpoints are refused with exit 2, the folder left as it was. A new run into a folder
+# removes the folder's old checkpoints.
 # Usage: resume_test.sh FLAPSIM_EXE
 set -euo pipefail
 exe=${1:?flapsim executable}
@@ -95,3 +96,11 @@ mkdir -p "$tmp/ring"
 "$exe" describe vortex-ring > "$tmp/ring/scenario.resolved.toml"
 echo '{}' > "$tmp/ring/summary.json"
 refused "$tmp/ring" "writes no checkpoints" "kind without checkpoints"
+
+# 7. A new run into a folder with an earlier run's checkpoints removes them first.
+mkdir -p "$tmp/new"
+touch "$tmp/new/checkpoint.bin" "$tmp/new/checkpoint_timeseries_x.bin"
+"$exe" run scenarios/validation/multibody-analytic.toml --no-plots --quiet -j 1 --out "$tmp/new" \
+  > "$tmp/new.log" 2>&1 || { cat "$tmp/new.log"; exit 1; }
+ls "$tmp/new"/checkpoint*.bin > /dev/null 2>&1 && { echo "old checkpoints left"; exit 1; }
+echo "a new run removed the folder's old checkpoints: ok"

@@ -351,8 +351,9 @@ void output_keys(Schema& s, int vtk_every, int field_every, int snapshots) {
 
 void checkpoint_key(Schema& s) {
   s.integer("output.checkpoint_every", 1, {0, 1000000},
-            "periods between checkpoints (OUT/checkpoint.bin, also after the last period) that "
-            "`flapsim run --resume OUT` continues from; 0: none");
+            "periods between checkpoints (OUT/checkpoint.bin; power-table: one per flight and "
+            "checkpoint_power_table.bin; also after the last period) that `flapsim run --resume "
+            "OUT` continues from; 0: none");
 }
 
 coupling::OutputSpec output_from(const Params& p) {
