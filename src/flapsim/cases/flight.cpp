@@ -188,14 +188,15 @@ FlightResult fly(const Params& p, const cp::RunSpec& spec, const FlightPlan& pla
     cp::visit(a, out.model);
     a(out.inertia_Y), a(out.release_period);
     if (!a.reading()) return;
+    const std::string where = ctx.out.path(cp::checkpoint_file(spec.output.series));
     try {
       if (has_trim) make_trim(), trim->restore(ts);
     } catch (const std::invalid_argument&) {
-      throw InputError(spec.output.series, "checkpoint: a trim controller of other sizes");
+      throw InputError(where, "checkpoint: a trim controller of other sizes");
     }
     if (has_ctl) {
       if (out.model.S.rows() != 3 || out.model.S_pinv.cols() != 3 || out.model.q_eq.size() != 4)
-        throw InputError(spec.output.series, "checkpoint: a flight controller of other sizes");
+        throw InputError(where, "checkpoint: a flight controller of other sizes");
       ctl = std::make_unique<fc::LongitudinalController>(out.model);
       ctl->restore(cs);
     }
@@ -371,6 +372,10 @@ void report_flight(const FlightResult& f, scenario::RunContext& ctx) {
   H["wall_s"] = f.run.wall_s;
   H["wall_per_period_s"] = f.run.wall_s / std::max<std::size_t>(1, f.periods.size());
   H["grid_shift_cells"] = f.grid_shift_cells;
+  if (f.run.checkpoints > 0)  // written by this process (a resumed run: since its resumption)
+    H["checkpoint"] = {{"written", f.run.checkpoints},
+                       {"bytes", f.run.checkpoint_bytes},
+                       {"write_s_total", f.run.checkpoint_s}};
   auto& R = ctx.result;
   R.add_row("bird mass, pitch inertia", fmt("%.4g kg, %.4g kg m^2", f.run.mass, f.inertia_Y),
             "inertia about the CG at the release");
