@@ -21,6 +21,7 @@
 #include "flapsim/io/interrupt.hpp"
 #include "flapsim/io/output.hpp"
 #include "flapsim/liftingline/line.hpp"
+#include "flapsim/vpm/memory.hpp"
 #include "flapsim/vpm/solver.hpp"
 #include "flapsim/wake/frozen_wake.hpp"
 
@@ -180,13 +181,31 @@ class CvRecorder {
   double rho_ = 0;
 };
 
+namespace {
+
+/// The run's options (apply); with checkpoints, its memory checked again with their copies of
+/// the flow counted (vpm/memory.hpp), before the flow is allocated.
+CouplingOptions run_options(const RunSpec& spec) {
+  CouplingOptions o =
+      apply(spec.model, spec.resolution,
+            holding_boxes(spec.domain, spec.diagnostics.cv_boxes, spec.resolution.h));
+  if (spec.output.checkpoint_every > 0)
+    vpm::check_memory(o.vpm, "resolution.h",
+                      "raise resolution.h, or shrink the domain (domain.front, domain.half_width, "
+                      "domain.half_height, wake.periods), or write no checkpoints "
+                      "(output.checkpoint_every = 0)",
+                      true);
+  return o;
+}
+
+}  // namespace
+
 CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progress)
     : spec_(spec),
       out_(out),
       progress_(progress),
       w0_(std::chrono::steady_clock::now()),
-      o_(apply(spec.model, spec.resolution,
-               holding_boxes(spec.domain, spec.diagnostics.cv_boxes, spec.resolution.h))),
+      o_(run_options(spec)),
       bird_(o_),
       T_(1.0 / o_.gait.f),
       spp_(std::lround(T_ / o_.dt)),
@@ -232,9 +251,12 @@ CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progr
 
 // ---- checkpoint -----------------------------------------------------------------------------
 
+std::string checkpoint_file(const std::string& series) {
+  return series == "timeseries" ? "checkpoint.bin" : "checkpoint_" + series + ".bin";
+}
+
 std::string CoupledRun::checkpoint_path() const {
-  const std::string& s = spec_.output.series;
-  return out_.path(s == "timeseries" ? "checkpoint.bin" : "checkpoint_" + s + ".bin");
+  return out_.path(checkpoint_file(spec_.output.series));
 }
 
 void CoupledRun::visit_state(Archive& a) {
@@ -262,6 +284,11 @@ void CoupledRun::write_checkpoint() {
   a.save(w, "run/scalars");
   w.str("run/snapshots", snaps_.dump());
   bird_.save(w, "run/");
+  if (driver_) {
+    Archive d;
+    driver_(d);
+    d.save(w, "run/driver");
+  }
   if (cv_) cv_->save(w);
   if (frozen_) save(w, "run/frozen/", *frozen_);
   out_.save(w);
@@ -287,6 +314,7 @@ void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
   }
   if (!snaps_.is_array()) throw InputError(r.where(), "checkpoint: bad wing snapshots");
   bird_.load(r, "run/");
+  if (r.has("run/driver")) driver_saved_ = r.f64("run/driver");
   if (cv_) cv_->load(r);
   if (frozen_) load(r, "run/frozen/", *frozen_);
   res_.resumed_from_step = i_;
@@ -296,6 +324,18 @@ void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
 }
 
 CoupledRun::~CoupledRun() = default;
+
+bool CoupledRun::checkpoint_with(std::function<void(Archive&)> visit) {
+  driver_ = std::move(visit);
+  if (!resumed()) return false;
+  if (!driver_saved_)
+    throw InputError(checkpoint_path(), "checkpoint: no state of the run's controller");
+  Archive a(std::move(*driver_saved_), checkpoint_path() + " [run/driver]");
+  driver_saved_.reset();
+  driver_(a);
+  a.done();
+  return true;
+}
 
 void CoupledRun::set_gait_target(const bird::GaitParams& p) {
   bird_.set_gait_target(bird_.state().t, p);
