@@ -5,6 +5,6 @@
 # without air (gait_run). docs/coupling.md.
 flapsim_module(coupling
   SOURCES wing_geometry.cpp step.cpp step_checkpoint.cpp resolution.cpp control_volume.cpp
-          run_output.cpp run.cpp gait_run.cpp checkpoint.cpp
+          run_output.cpp run.cpp formation.cpp gait_run.cpp checkpoint.cpp
   DEPS flapsim::bird flapsim::liftingline flapsim::vpm flapsim::multibody flapsim::polar
        flapsim::geometry flapsim::control flapsim::wake flapsim::io flapsim::core Eigen3::Eigen)

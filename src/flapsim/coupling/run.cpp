@@ -59,6 +59,53 @@ vpm::VectorField total_velocity(vpm::VpmSolver& f) {
   return u;
 }
 
+/// spec, checked for what a formation cannot do yet (InputError).
+const RunSpec& checked(const RunSpec& spec) {
+  const std::size_t n = spec.alone >= 0 ? 1 : spec.birds.size();
+  if (spec.alone >= int(spec.birds.size()))
+    throw InputError("formation", "the bird flown alone is not one of the formation's");
+  for (std::size_t a = 0; a < spec.birds.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (spec.birds[a].name == spec.birds[b].name)
+        throw InputError("formation", "two birds named '" + spec.birds[a].name + "'");
+  if (n > 1 && !spec.diagnostics.cv_boxes.empty())
+    throw InputError(spec.diagnostics.cv_where,
+                     "the control volume is one bird's: not with several birds");
+  if (!spec.birds.empty() && spec.output.checkpoint_every > 0)
+    throw InputError("output.checkpoint_every", "a formation run writes no checkpoints");
+  if (n > 1 && spec.model.follow_body)
+    throw InputError("formation", "the domain cannot follow several birds");
+  return spec;
+}
+
+std::vector<Vec3> offsets(const RunSpec& spec) {
+  std::vector<Vec3> x;
+  for (const FormationBird& b : spec.birds) x.push_back(b.offset_D);
+  return x;
+}
+
+std::vector<FormationBird> flying(const RunSpec& spec) {
+  if (spec.alone >= 0) return {spec.birds[spec.alone]};
+  return spec.birds;
+}
+
+/// One CoupledBird per bird of the formation on the flow of the first (one bird without).
+std::vector<std::unique_ptr<CoupledBird>> make_birds(const CouplingOptions& o,
+                                                     const std::vector<FormationBird>& f) {
+  std::vector<std::unique_ptr<CoupledBird>> b;
+  if (f.empty()) b.push_back(std::make_unique<CoupledBird>(o));
+  for (std::size_t k = 0; k < f.size(); ++k)
+    b.push_back(k == 0 ? std::make_unique<CoupledBird>(placed(o, f[k]))
+                       : std::make_unique<CoupledBird>(placed(o, f[k]), b[0]->shared_flow()));
+  return b;
+}
+
+void add_times(StageTimes& t, const StageTimes& b) {
+  t.gait_multibody += b.gait_multibody, t.geometry += b.geometry, t.lines += b.lines;
+  t.flow_sample += b.flow_sample, t.circulation += b.circulation, t.feathers += b.feathers;
+  t.multibody_step += b.multibody_step, t.vpm_step += b.vpm_step;
+}
+
 }  // namespace
 
 /// The control-volume diagnostic of a run. The force of step i is known after step i + 1
@@ -181,13 +228,16 @@ class CvRecorder {
 };
 
 CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progress)
-    : spec_(spec),
+    : spec_(checked(spec)),
       out_(out),
       progress_(progress),
       w0_(std::chrono::steady_clock::now()),
       o_(apply(spec.model, spec.resolution,
-               holding_boxes(spec.domain, spec.diagnostics.cv_boxes, spec.resolution.h))),
-      bird_(o_),
+               holding_boxes(holding_birds(spec.domain, offsets(spec)), spec.diagnostics.cv_boxes,
+                             spec.resolution.h))),
+      flying_(flying(spec)),
+      birds_(make_birds(o_, flying_)),
+      bird_(*birds_[0]),
       T_(1.0 / o_.gait.f),
       spp_(std::lround(T_ / o_.dt)),
       nsteps_(spp_ * spec.periods),
@@ -226,8 +276,37 @@ CoupledRun::CoupledRun(const RunSpec& spec, io::Output& out, io::Progress& progr
   if (full && spec.diagnostics.frozen_wake)
     frozen_ = std::make_unique<wake::FrozenWake>(bird_.flow().grid(), spec.diagnostics.frozen_x,
                                                  o_.U0 * o_.dt, o_.U0);
+  // A formation: the others' bound vorticity for each bird's sample, each bird's record.
+  for (auto& b : birds_) bird_ptrs_.push_back(b.get());
+  others_.resize(birds_.size());
+  if (birds_.size() > 1)
+    for (std::size_t k = 0; k < birds_.size(); ++k) birds_[k]->set_other_bound(&others_[k]);
+  for (std::size_t k = 0; k < flying_.size(); ++k) {
+    res_.birds.emplace_back();
+    res_.birds.back().bird = flying_[k];
+    bird_period_.emplace_back(T_);
+    bird_csv_.push_back(
+        k == 0 ? csv_
+               : &out.timeseries(timeseries_columns(false), "timeseries_" + flying_[k].name));
+  }
   progress.start(spec.label, nsteps_);
   if (ck) load_checkpoint(*ck);
+}
+
+void CoupledRun::record_bird(std::size_t k, const StepReport& r, long i, bool last) {
+  FormationRecord& rec = res_.birds[k];
+  VecX f(4);
+  f << r.force_line.x(), r.force_line.z(), r.moment_cog.y(), r.power;
+  bird_period_[k].push_held(i * o_.dt, (i + 1) * o_.dt, f);
+  if ((i + 1) % spp_ == 0) {
+    const VecX m = bird_period_[k].mean();
+    rec.periods.push_back({m[0], m[1], m[2], m[3]});
+  }
+  rec.unconverged_steps += r.converged ? 0 : 1;
+  rec.polar_extended += r.polar_extended;
+  rec.extraction_fallbacks += r.extraction_fallbacks;
+  if (last) add_line_sample(*birds_[k], rec);
+  if (k > 0) bird_csv_[k]->row(timeseries_row(r, r.t / T_, bird_.flow().diagnostics().lcfl));
 }
 
 // ---- checkpoint -----------------------------------------------------------------------------
@@ -319,13 +398,26 @@ bool CoupledRun::step() {
   const OutputSpec& os = spec_.output;
   const bool full = os.full;
   if (cv_) cv_->before_step(bird_);
-  const StepReport r = bird_.step();
-  if (r.status != Status::ok) {
-    res_.status = r.status;
-    res_.status_detail = r.status_detail;
-    ended_ = true;
-    return false;
+  // Every bird samples the others' bound vorticity of the previous step (what the flow held
+  // over its last step), whatever the order of the birds.
+  if (birds_.size() > 1)
+    for (std::size_t k = 0; k < birds_.size(); ++k) {
+      others_[k].clear();
+      for (std::size_t j = 0; j < birds_.size(); ++j)
+        if (j != k)
+          others_[k].insert(others_[k].end(), birds_[j]->bound().begin(), birds_[j]->bound().end());
+    }
+  for (std::size_t k = 0; k < birds_.size(); ++k) {
+    const StepReport& rk = birds_[k]->step_lines();
+    if (rk.status != Status::ok) {
+      res_.status = rk.status;
+      res_.status_detail = (birds_.size() > 1 ? flying_[k].name + ": " : "") + rk.status_detail;
+      ended_ = true;
+      return false;
+    }
   }
+  CoupledBird::advance_flow(bird_ptrs_);
+  const StepReport r = bird_.report();
   auto t_io = std::chrono::steady_clock::now();
   if (frozen_) frozen_->add_snapshot(bird_.flow().time(), bird_.flow().vorticity());
   res_.frozen_wake_s +=
@@ -346,6 +438,7 @@ bool CoupledRun::step() {
     res_.periods.push_back({m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10]});
   }
   const bool last = i >= nsteps_ - spp_;
+  for (std::size_t k = 0; k < res_.birds.size(); ++k) record_bird(k, birds_[k]->report(), i, last);
   if (last) {
     res_.last.t_over_T.push_back(tT);
     res_.last.FX.push_back(r.force_line.x());
@@ -363,9 +456,13 @@ bool CoupledRun::step() {
     csv_->row(row);
   const bool phases = os.field_phases > 0;
   if (full && (phases ? at_phase(i) : os.vtk_every > 0 && i % os.vtk_every == 0)) {
-    out_.poly("lines", i, r.t, lines_poly(bird_));
-    out_.poly("skeleton", i, r.t, skeleton_poly(bird_.bird(), bird_.data_at_lines()));
-    out_.poly("feathers", i, r.t, feathers_poly(bird_.bird(), bird_.data_at_lines()));
+    for (std::size_t k = 0; k < birds_.size(); ++k) {
+      const CoupledBird& b = *birds_[k];
+      const std::string sfx = k == 0 ? "" : "_" + flying_[k].name;
+      out_.poly("lines" + sfx, i, r.t, lines_poly(b));
+      out_.poly("skeleton" + sfx, i, r.t, skeleton_poly(b.bird(), b.data_at_lines()));
+      out_.poly("feathers" + sfx, i, r.t, feathers_poly(b.bird(), b.data_at_lines()));
+    }
   }
   if (full && (phases ? at_phase(i + 1) : os.field_every > 0 && (i + 1) % os.field_every == 0)) {
     vpm::VpmSolver& fl = bird_.flow();
@@ -404,6 +501,8 @@ RunResult CoupledRun::finish() {
   finished_ = true;
   ended_ = true;
   res_.times = bird_.times();
+  for (std::size_t k = 1; k < birds_.size(); ++k) add_times(res_.times, birds_[k]->times());
+  for (FormationRecord& rec : res_.birds) finish_line_sample(rec);
   // The control volume's last row needs the next step's impulse: one extra step, not part of
   // the run (its time is not counted; a failed extra step leaves the row without its force).
   bool closed = false;

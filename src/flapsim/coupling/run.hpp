@@ -15,6 +15,12 @@
 //     period and wing snapshots (run_output.hpp).
 // It returns a RunResult: what a scenario kind needs to report and check the run.
 //
+// Several birds (spec.birds, formation.hpp): each its own CoupledBird on the one flow, the
+// domain grown to hold them all (holding_birds); the first bird is "the bird" of everything
+// above (the result's periods, the last period, line_points.csv, the diagnostics), and every
+// bird has its FormationRecord, its time series (timeseries_<name>.csv for the others) and its
+// VTK lines, skeleton and feathers (lines_<name>, ...).
+//
 // Time and phase: t = 0 is mid-downstroke of the gait (t/T = 0 mod 1). Step n solves the lines
 // at t_n = n dt; its loads hold over [t_n, t_{n+1}] (step.hpp), so a period's mean is the mean
 // of its spp steps' values. Frames: D = I (step.hpp), Z down: lift = -F_Z, thrust = +F_X; M_Y is
@@ -30,6 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include "flapsim/control/period_average.hpp"
+#include "flapsim/coupling/formation.hpp"
 #include "flapsim/coupling/resolution.hpp"
 #include "flapsim/coupling/step.hpp"
 #include "flapsim/wake/control_volume.hpp"
@@ -81,6 +88,12 @@ struct RunSpec {
   DiagnosticsSpec diagnostics;
   OutputSpec output;
   std::string label = "ibis-fixed";  ///< shown on the progress line
+  /// A formation (formation.hpp): the birds, each placed relative to model's (empty: the one
+  /// bird of model). With several birds the control volume and checkpoints are refused (they
+  /// are one bird's). The domain is grown to hold all of them (holding_birds).
+  std::vector<FormationBird> birds;
+  /// >= 0: only birds[alone] flies, in the domain sized for all the birds (its solo reference).
+  int alone = -1;
 };
 
 /// Eq. 7 over one flapping period (the loads held over each step).
@@ -157,6 +170,8 @@ struct RunResult {
   double checkpoint_s = 0;
   std::size_t checkpoint_bytes = 0;
   long resumed_from_step = -1;
+  /// Every bird of spec.birds that flew (empty without spec.birds), in their order.
+  std::vector<FormationRecord> birds;
 };
 
 class CvRecorder;
@@ -216,10 +231,14 @@ class CoupledRun {
   io::Progress& progress_;
   std::chrono::steady_clock::time_point w0_;  // start of the construction (wall time)
   CouplingOptions o_;
-  CoupledBird bird_;
-  double T_;     // s, flapping period
-  long spp_;     // steps per period
-  long nsteps_;  // steps of spec.periods periods
+  std::vector<FormationBird> flying_;                // spec.birds that fly (alone: one)
+  std::vector<std::unique_ptr<CoupledBird>> birds_;  // one per flying_ (at least one)
+  std::vector<CoupledBird*> bird_ptrs_;
+  CoupledBird& bird_;  // birds_[0]: the bird of the run's single-bird record and diagnostics
+  std::vector<std::vector<liftingline::VortexParticle>> others_;  // [bird]: the others' bound
+  double T_;                                                      // s, flapping period
+  long spp_;                                                      // steps per period
+  long nsteps_;                                                   // steps of spec.periods periods
   long snap_every_;
   RunResult res_;
   std::unique_ptr<CvRecorder> cv_;
@@ -228,8 +247,11 @@ class CoupledRun {
   std::unique_ptr<wake::FrozenWake> frozen_;
   nlohmann::json snaps_;
   control::PeriodAverage period_;  // eq. 7 of the PeriodMean's quantities, held over a step
-  long i_ = 0;                     // steps done
-  bool at_phase(long n) const;     // time index n is one of the last period's field phases
+  std::vector<control::PeriodAverage> bird_period_;  // [bird] of a formation: F_X, F_Z, M_Y, P
+  std::vector<io::CsvWriter*> bird_csv_;             // [bird] of a formation, 0: csv_
+  void record_bird(std::size_t k, const StepReport& r, long i, bool last);  // formation
+  long i_ = 0;                                                              // steps done
+  bool at_phase(long n) const;  // time index n is one of the last period's field phases
   bool ended_ = false, finished_ = false;
   std::string checkpoint_path() const;
   void write_checkpoint();

@@ -5,6 +5,7 @@
 
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/fault.hpp"
+#include "flapsim/liftingline/biot_savart.hpp"
 #include "flapsim/multibody/dynamics.hpp"
 #include "flapsim/multibody/kinematics.hpp"
 #include "flapsim/vpm/solver.hpp"
@@ -45,6 +46,9 @@ vpm::VpmOptions flow_options(const CouplingOptions& o) {
 }  // namespace
 
 CoupledBird::CoupledBird(const CouplingOptions& o)
+    : CoupledBird(o, std::make_shared<vpm::VpmSolver>(flow_options(o))) {}
+
+CoupledBird::CoupledBird(const CouplingOptions& o, std::shared_ptr<vpm::VpmSolver> flow)
     : o_(o),
       bird_(fb::build_bird(checked_spec(o))),
       gait_(o.gait, o.relations, o.gait_blend_time, -1.0),
@@ -55,7 +59,9 @@ CoupledBird::CoupledBird(const CouplingOptions& o)
       loads_(bird_.model),
       drag_{o.bird.anatomy.body_drag_coefficient, o.bird.anatomy.body_frontal_area},
       qdd_(VecX::Zero(bird_.model.nq)),
-      u_flow_(2) {
+      u_flow_(2),
+      u_other_(2) {
+  FLAPSIM_CHECK(flow != nullptr, "CoupledBird: no flow");
   o_.line.rho = o.rho;
   o_.line.nu = o.nu;
   // The one grid spacing: the lines shed and spread their vorticity at the flow's resolution.
@@ -74,7 +80,7 @@ CoupledBird::CoupledBird(const CouplingOptions& o)
   const mb::Model& m = bird_.model;
   motion_(0.0, s_.q, s_.qd, qdd_);
   fb::settle_feathers(bird_, s_);
-  flow_ = std::make_unique<vpm::VpmSolver>(flow_options(o_));
+  flow_ = std::move(flow);
   lines_.resize(2);
   for (int side = 0; side < 2; ++side) {
     lines_[side].name = side == 0 ? "right" : "left";
@@ -152,6 +158,11 @@ Vec3 CoupledBird::cog() const {
 }
 
 const StepReport& CoupledBird::step() {
+  if (step_lines().status == Status::ok) advance_flow({this});
+  return r_;
+}
+
+const StepReport& CoupledBird::step_lines() {
   auto t0 = Clock::now();
   r_ = StepReport{};
   r_.t = s_.t;
@@ -167,10 +178,8 @@ const StepReport& CoupledBird::step() {
   lap(t0, times_.feathers);
   advance_multibody();
   lap(t0, times_.multibody_step);
-  advance_flow();
+  collect_vorticity();
   lap(t0, times_.vpm_step);
-  times_.vpm = flow_->times();
-  ++n_;
   return r_;
 }
 
@@ -250,6 +259,19 @@ void CoupledBird::sample_flow() {
   const std::size_t n0 = lines_[0].geometry.size();
   u_flow_[0].assign(u_.begin(), u_.begin() + n0);
   u_flow_[1].assign(u_.begin() + n0, u_.end());
+  // The other birds of a formation: their bound lines, with the lines' own core.
+  for (int side = 0; side < 2; ++side) {
+    u_other_[side].assign(u_flow_[side].size(), Vec3::Zero());
+    if (!other_bound_ || other_bound_->empty()) continue;
+    for (std::size_t k = 0; k < u_flow_[side].size(); ++k) {
+      const Vec3& x = lines_[side].geometry[k].x;
+      Vec3 u = Vec3::Zero();
+      for (const ll::VortexParticle& p : *other_bound_)
+        u += ll::particle_velocity(p.x, p.alpha, x, o_.line.delta);
+      u_other_[side][k] = u;
+      u_flow_[side][k] += u;
+    }
+  }
 }
 
 // 6. circulation and forces.
@@ -334,22 +356,44 @@ void CoupledBird::advance_multibody() {
     if (!std::isfinite(s_.q[i])) throw RunError(n_, "multibody state", "non-finite coordinate");
 }
 
-// 9. VPM step with the new shed and bound vorticity.
-void CoupledBird::advance_flow() {
+// 9. VPM step with the new shed and bound vorticity: this bird's particles first (before the
+// lines end their step), then the one flow step of all the birds of the flow.
+void CoupledBird::collect_vorticity() {
   shed_.clear();
   bound_.clear();
   ll::shed_particles(lines_, o_.line, shed_);
   ll::bound_particles(lines_, o_.line, bound_);
-  px_.clear();
-  pa_.clear();
-  for (const auto& p : shed_) px_.push_back(p.x), pa_.push_back(p.alpha);
-  if (!px_.empty()) flow_->add_particles(px_, pa_, 0.0);
-  px_.clear();
-  pa_.clear();
-  for (const auto& p : bound_) px_.push_back(p.x), pa_.push_back(p.alpha);
-  flow_->set_bound_vorticity(px_, pa_, 0.0);
-  ll::end_step(lines_);
-  flow_->step(o_.dt);
+}
+
+void CoupledBird::advance_flow(const std::vector<CoupledBird*>& birds) {
+  FLAPSIM_CHECK(!birds.empty(), "advance_flow: no bird");
+  CoupledBird& b0 = *birds[0];
+  const auto t0 = Clock::now();
+  vpm::VpmSolver& flow = *b0.flow_;
+  std::vector<Vec3>& px = b0.px_;
+  std::vector<Vec3>& pa = b0.pa_;
+  for (CoupledBird* b : birds) {
+    FLAPSIM_CHECK(b->flow_.get() == &flow, "advance_flow: birds of different flows");
+    FLAPSIM_CHECK(birds.size() == 1 || !b->o_.follow_body,
+                  "advance_flow: follow_body needs a flow of its own");
+    px.clear();
+    pa.clear();
+    for (const auto& p : b->shed_) px.push_back(p.x), pa.push_back(p.alpha);
+    if (!px.empty()) flow.add_particles(px, pa, 0.0);
+  }
+  px.clear();
+  pa.clear();
+  for (CoupledBird* b : birds)
+    for (const auto& p : b->bound_) px.push_back(p.x), pa.push_back(p.alpha);
+  flow.set_bound_vorticity(px, pa, 0.0);
+  for (CoupledBird* b : birds) ll::end_step(b->lines_);
+  flow.step(b0.o_.dt);
+  for (CoupledBird* b : birds) b->end_flow_step();
+  b0.times_.vpm_step += std::chrono::duration<double>(Clock::now() - t0).count();
+  b0.times_.vpm = flow.times();
+}
+
+void CoupledBird::end_flow_step() {
   if (o_.follow_body) {
     const std::array<int, 3> want = follow_cells(cog() - cog0_, o_.vpm.grid.h, shift_);
     if (want != shift_) {
@@ -358,6 +402,7 @@ void CoupledBird::advance_flow() {
     }
   }
   r_.particles = flow_->particles().size();
+  ++n_;
 }
 
 std::array<int, 3> follow_cells(const Vec3& drift_m, double h, const std::array<int, 3>& current) {

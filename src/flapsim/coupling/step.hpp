@@ -21,6 +21,13 @@
 //   8. multibody step  RK4 substeps t_n -> t_{n+1}, loads held constant in I;
 //   9. vpm step      the shed particles of step 6 are added, the bound vorticity set, and the
 //                    VPM advances t_n -> t_{n+1}.
+// Several birds in one flow (a formation, coupling/run.hpp): each bird is its own CoupledBird on
+// the one VpmSolver (the constructor with a shared flow); each runs stages 1-8 (step_lines),
+// then advance_flow steps the flow once with every bird's shed and bound vorticity. In stage 5
+// a bird's lines sample the wake (all birds' shed vorticity) and, through set_other_bound, the
+// other birds' bound vorticity of the previous step (the one the flow held over its last step:
+// every bird sees the same instant whatever the order of the birds; one step of lag, as for
+// the loads). step() is step_lines() and advance_flow({this}): one bird is the same code.
 // Accuracy and lag: the coupling is explicit and staggered. The loads computed at t_n are held
 // over [t_n, t_{n+1}] by the multibody (its RK4 is O(dt_mb^4) for given loads, but the loads
 // are a zeroth-order hold: O(dt) lag); the line velocities are backward differences (O(dt));
@@ -162,6 +169,9 @@ struct StepReport {
 class CoupledBird {
  public:
   explicit CoupledBird(const CouplingOptions& o);  ///< settles the feathers at t = 0
+  /// A bird in a flow it shares with other birds (a formation): flow must have been built with
+  /// the options of o (grid, kernels, free stream); nothing of the flow is changed here.
+  CoupledBird(const CouplingOptions& o, std::shared_ptr<vpm::VpmSolver> flow);
   ~CoupledBird();
   CoupledBird(const CoupledBird&) = delete;
   CoupledBird& operator=(const CoupledBird&) = delete;
@@ -169,6 +179,29 @@ class CoupledBird {
   /// One flow step (stages 1-9). Returns the report of t_n. After a status other than ok the
   /// state is not advanced. Throws RunError for NaN / blow-up (from the solvers).
   const StepReport& step();
+
+  /// Formation (see the top of this file): stages 1-8 of a step and the vorticity it gives the
+  /// flow (shed(), bound()); the flow is not advanced. After a status other than ok nothing
+  /// was advanced. Then advance_flow once for all the birds of the flow.
+  const StepReport& step_lines();
+  /// Stage 9 for the birds of one flow, after each one's step_lines(): every bird's shed
+  /// particles are added (in the order of birds), their bound vorticity set together, and the
+  /// flow steps once (its wall time is counted in birds[0]'s times). follow_body needs one bird.
+  static void advance_flow(const std::vector<CoupledBird*>& birds);
+  /// The particles of the last step_lines: the sheet shed over the step and the bound lines
+  /// (x m, alpha m^3/s, frame D), as handed to the flow.
+  const std::vector<liftingline::VortexParticle>& shed() const { return shed_; }
+  const std::vector<liftingline::VortexParticle>& bound() const { return bound_; }
+  /// Stage 5 adds the velocity of these particles (m, m^3/s, frame D; the regularised kernel of
+  /// the lines' core, liftingline::particle_velocity) to the flow sample: the other birds'
+  /// bound vorticity, which the flow's WakeOnly sample leaves out. nullptr or empty: none. The
+  /// pointer must stay valid until the next step_lines.
+  void set_other_bound(const std::vector<liftingline::VortexParticle>* p) { other_bound_ = p; }
+  /// The flow sample of the last step at the lines' points (m/s, frame D, [side][point] in the
+  /// solver's order: right root -> tip, left tip -> root): free stream + wake + the other birds'
+  /// bound vorticity; and the part of it from the other birds' bound vorticity alone.
+  const std::vector<std::vector<Vec3>>& flow_sample() const { return u_flow_; }
+  const std::vector<std::vector<Vec3>>& other_bound_sample() const { return u_other_; }
 
   /// From time t_s (s, not before the last call; normally the current state().t) on, both
   /// wings move smoothly to the gait p (bird::Gait::set_target: a C² blend over
@@ -204,6 +237,7 @@ class CoupledBird {
   const std::vector<liftingline::Line>& lines() const { return lines_; }  ///< [side]
   const std::array<geometry::LiftingLine, 2>& extracted() const { return line_; }
   vpm::VpmSolver& flow() { return *flow_; }
+  std::shared_ptr<vpm::VpmSolver> shared_flow() const { return flow_; }  ///< for a formation
   const StageTimes& times() const { return times_; }
   /// Cells the grid has moved so far to follow the body (CouplingOptions::follow_body).
   const std::array<int, 3>& grid_shift_cells() const { return shift_; }
@@ -229,7 +263,8 @@ class CoupledBird {
   void solve_circulation();                                            ///< 6
   void load_the_feathers();                                            ///< 7
   void advance_multibody();                                            ///< 8
-  void advance_flow();                                                 ///< 9
+  void collect_vorticity();  ///< 9, this bird's part: the shed and bound particles
+  void end_flow_step();      ///< 9, after the flow step: follow the body, counters
 
   CouplingOptions o_;
   bird::Bird bird_;
@@ -244,7 +279,7 @@ class CoupledBird {
   multibody::Data d_, d_lines_;
   std::array<geometry::WingContour, 2> contour_prev_;  ///< the previous step's contours
   multibody::Loads loads_;
-  std::unique_ptr<vpm::VpmSolver> flow_;
+  std::shared_ptr<vpm::VpmSolver> flow_;  ///< own, or shared with the birds of a formation
   std::vector<liftingline::Line> lines_;
   std::array<geometry::LiftingLine, 2> line_, prev_;
   std::array<double, 2> baseline_{1.0, 1.0};  ///< tangent baseline of the previous line
@@ -255,6 +290,8 @@ class CoupledBird {
   std::vector<Vec3> load_x_, load_f_, load_m_;  ///< one line's points (m), forces (N), moments
   std::vector<Vec3> px_, pa_;                   ///< particles for the flow: x (m), alpha (m^3/s)
   std::vector<std::vector<Vec3>> u_flow_;       ///< [side][point]
+  std::vector<std::vector<Vec3>> u_other_;      ///< [side][point], the other birds' bound part
+  const std::vector<liftingline::VortexParticle>* other_bound_ = nullptr;
   std::vector<liftingline::VortexParticle> shed_, bound_;
   StageTimes times_;
   Vec3 cog0_ = Vec3::Zero();    ///< m, the body's CoG at the start (follow_body)
