@@ -196,3 +196,105 @@ TEST(Scenario, DescribeListsEveryKey) {
   }
   EXPECT_THAT(d, HasSubstr("# mass = ...   (required)"));
 }
+
+// ---- arrays of tables ([[a.b]]) -------------------------------------------------------------
+
+namespace {
+
+const bool registered_tables = register_kind([] {
+  Kind k;
+  k.name = "schema-test-tables";
+  k.summary = "an array of tables";
+  Schema bird;
+  bird.string("name", std::string(), {}, "name")
+      .real("dx", 0.0, {-10, 10}, "m", "distance behind")
+      .real("dy", std::nullopt, {}, "m", "lateral offset (required)")
+      .add_key(Key{"phase",
+                   Type::Double,
+                   0.0,
+                   -360,
+                   360,
+                   false,
+                   {"spatial"},
+                   -1,
+                   "deg",
+                   "phase lag, or \"spatial\"",
+                   {}});
+  k.schema.integer("formation.periods", 2, {1, 10}, "periods")
+      .tables("formation.bird", bird, std::vector<Record>{{{"dy", 0.0}}}, "one bird");
+  k.run = [](const Params&, RunContext&) {};
+  return k;
+}());
+
+const char* kTables = R"(kind = "schema-test-tables"
+[formation]
+periods = 3
+[[formation.bird]]
+name = "leader"
+dy = 0
+[[formation.bird]]
+name = "follower"
+dx = 1.3
+dy = 0.5
+phase = "spatial"
+)";
+
+}  // namespace
+
+TEST(ScenarioTables, ArrayOfTablesParsesWithDefaultsPerTable) {
+  ASSERT_TRUE(registered_tables);
+  const Scenario sc = parse_scenario(kTables, "t.toml");
+  const auto& b = sc.params.tables("formation.bird");
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(std::get<std::string>(b[0].at("name")), "leader");
+  EXPECT_EQ(std::get<double>(b[0].at("dx")), 0.0);  // default
+  EXPECT_EQ(std::get<double>(b[0].at("phase")), 0.0);
+  EXPECT_EQ(std::get<double>(b[1].at("dx")), 1.3);
+  EXPECT_EQ(std::get<std::string>(b[1].at("phase")), "spatial");
+  EXPECT_EQ(sc.params.integer("formation.periods"), 3);
+  // The kind's default: one table with its given and default fields.
+  const Scenario d = default_scenario(*find_kind("schema-test-tables"));
+  ASSERT_EQ(d.params.tables("formation.bird").size(), 1u);
+  EXPECT_EQ(std::get<double>(d.params.tables("formation.bird")[0].at("dx")), 0.0);
+}
+
+TEST(ScenarioTables, BadFieldsNameTheTableLineAndKey) {
+  const std::string base = "kind = \"schema-test-tables\"\n[[formation.bird]]\ndy = 0\n";
+  EXPECT_THAT(msg_of([&] { parse_scenario(base + "dz = 1\n", "t.toml"); }),
+              AllOf(HasSubstr("t.toml:4"), HasSubstr("unknown key 'dz'"),
+                    HasSubstr("table 1 of [[formation.bird]]"), HasSubstr("dx, dy")));
+  EXPECT_THAT(
+      msg_of([&] { parse_scenario(base + "dx = 11\n", "t.toml"); }),
+      AllOf(HasSubstr("t.toml:4"), HasSubstr("formation.bird[1].dx"), HasSubstr("out of range")));
+  EXPECT_THAT(msg_of([&] { parse_scenario(base + "phase = \"later\"\n", "t.toml"); }),
+              AllOf(HasSubstr("formation.bird[1].phase"), HasSubstr("\"spatial\"")));
+  EXPECT_THAT(msg_of([&] { parse_scenario(base + "dx = \"far\"\n", "t.toml"); }),
+              AllOf(HasSubstr("formation.bird[1].dx"), HasSubstr("must be a number")));
+  EXPECT_THAT(msg_of([&] {
+                parse_scenario("kind = \"schema-test-tables\"\n[[formation.bird]]\ndx = 1\n",
+                               "t.toml");
+              }),
+              AllOf(HasSubstr("t.toml:2"), HasSubstr("missing required key 'dy'")));
+  EXPECT_THAT(msg_of([&] {
+                parse_scenario("kind = \"schema-test-tables\"\n[formation]\nbird = 3\n", "t.toml");
+              }),
+              AllOf(HasSubstr("t.toml:3"), HasSubstr("array of tables")));
+}
+
+TEST(ScenarioTables, SetTakesInlineTablesAndTheResolvedFileRoundTrips) {
+  const Scenario sc =
+      parse_scenario(kTables, "t.toml", {"formation.bird=[{dy = 1.0}, {dy = -1, dx = 2}]"});
+  const auto& b = sc.params.tables("formation.bird");
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(std::get<double>(b[1].at("dx")), 2.0);
+  EXPECT_EQ(sc.params.where("formation.bird").rfind("--set", 0), 0u);
+  for (const Scenario& s : {sc, parse_scenario(kTables, "t.toml")}) {
+    const std::string text = resolved_toml(*s.kind, s.params);
+    const Scenario back = parse_scenario(text, "resolved.toml");
+    EXPECT_EQ(back.params.values(), s.params.values()) << text;
+  }
+  // The template lists the default tables, and reads back.
+  const std::string t = describe_kind(*find_kind("schema-test-tables"));
+  EXPECT_THAT(t, HasSubstr("[[formation.bird]]"));
+  EXPECT_NO_THROW(parse_scenario(t, "template.toml"));
+}

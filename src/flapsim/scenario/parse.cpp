@@ -31,6 +31,8 @@ std::string type_name(const Key& k) {
     case Type::DoubleArray:
       return k.array_size > 0 ? "an array of " + std::to_string(k.array_size) + " numbers"
                               : "an array of numbers";
+    case Type::TableArray:
+      return "an array of tables ([[" + k.path + "]] or [{...}, ...])";
   }
   return "?";
 }
@@ -146,6 +148,14 @@ Value to_value(const Key& k, const toml::node& n, const std::string& where) {
       return v;
     }
     case Type::Double: {
+      if (n.is_string() && !k.choices.empty()) {  // a number, or one of these words
+        const std::string w = *n.value<std::string>();
+        if (std::find(k.choices.begin(), k.choices.end(), w) != k.choices.end()) return w;
+        std::string list;
+        for (const auto& c : k.choices) list += ", \"" + c + "\"";
+        throw InputError(where, "key '" + k.path + "' = \"" + w + "\" must be a number or one of " +
+                                    list.substr(2));
+      }
       double v = number(n);
       check_range(k, v, where);
       return v;
@@ -182,6 +192,8 @@ Value to_value(const Key& k, const toml::node& n, const std::string& where) {
       }
       return v;
     }
+    case Type::TableArray:
+      break;  // to_tables
   }
   throw wrong();
 }
@@ -199,6 +211,55 @@ bool is_table_prefix(const Schema& schema, const std::string& path) {
   return false;
 }
 
+std::string field_message(const Key& k, const std::string& name, std::size_t i) {
+  std::string list;
+  for (const Key& f : k.fields) list += (list.empty() ? "" : ", ") + f.path;
+  return "unknown key '" + name + "' in table " + std::to_string(i + 1) + " of [[" + k.path +
+         "]] (its keys: " + list + ")";
+}
+
+/// An array of tables against the key's fields: unknown fields, wrong types and ranges are
+/// InputErrors naming the table's line (file: the source name; lines: whether node's source
+/// lines are the file's) and "path[i].field"; missing fields take their defaults.
+Value to_tables(const Key& k, const toml::node& n, const std::string& file, bool lines) {
+  const std::string where = lines ? at(file, n) : file;
+  const toml::array* a = n.as_array();
+  if (!a || a->empty())
+    throw InputError(where,
+                     "key '" + k.path + "' must be " + type_name(k) + ", got " + node_desc(n));
+  std::vector<Record> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const std::string ew = lines ? at(file, e) : file;
+    const toml::table* t = e.as_table();
+    if (!t)
+      throw InputError(ew, "key '" + k.path + "' must be " + type_name(k) + ", element " +
+                               std::to_string(i + 1) + " is " + node_desc(e));
+    Record r;
+    for (const auto& [key, node] : *t) {
+      const std::string name(key.str());
+      const Key* f = nullptr;
+      for (const Key& c : k.fields)
+        if (c.path == name) f = &c;
+      const std::string fw = lines ? at(file, node) : file;
+      if (!f) throw InputError(fw, field_message(k, name, i));
+      Key full = *f;
+      full.path = k.path + "[" + std::to_string(i + 1) + "]." + name;
+      r[name] = to_scalar(to_value(full, node, fw));
+    }
+    for (const Key& f : k.fields)
+      if (!r.count(f.path)) {
+        if (!f.def)
+          throw InputError(ew, "missing required key '" + f.path + "' in table " +
+                                   std::to_string(i + 1) + " of [[" + k.path + "]] (" + f.doc +
+                                   ")");
+        r[f.path] = to_scalar(*f.def);
+      }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 void walk(const Schema& schema, const toml::table& t, const std::string& prefix,
           const std::string& name, Params& params) {
   for (const auto& [key, node] : t) {
@@ -207,7 +268,10 @@ void walk(const Schema& schema, const toml::table& t, const std::string& prefix,
     if (prefix.empty() && path == "kind") continue;
     const std::string where = at(name, node);
     if (const Key* k = schema.find(path)) {
-      params.set(path, to_value(*k, node, where), where);
+      params.set(
+          path,
+          k->type == Type::TableArray ? to_tables(*k, node, name, true) : to_value(*k, node, where),
+          where);
     } else if (node.is_table() && is_table_prefix(schema, path)) {
       walk(schema, *node.as_table(), path, name, params);
     } else if (node.is_table()) {
@@ -285,7 +349,9 @@ void apply_override(const Schema& schema, Params& params, const std::string& ass
     }
   }
   const toml::node* n = t.get("v");
-  params.set(path, to_value(*k, *n, where), where);
+  params.set(
+      path, k->type == Type::TableArray ? to_tables(*k, *n, where, false) : to_value(*k, *n, where),
+      where);
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& name,

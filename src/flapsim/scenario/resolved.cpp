@@ -51,6 +51,10 @@ std::string toml_real(double x) {
   return s;
 }
 
+Value as_value(const Scalar& x) {
+  return std::visit([](const auto& y) -> Value { return y; }, x);
+}
+
 std::string toml_value(const Value& v) {
   struct V {
     std::string operator()(bool b) const { return b ? "true" : "false"; }
@@ -65,6 +69,19 @@ std::string toml_value(const Value& v) {
     std::string operator()(const std::vector<double>& a) const {
       std::string o = "[";
       for (std::size_t i = 0; i < a.size(); ++i) o += (i ? ", " : "") + toml_real(a[i]);
+      return o + "]";
+    }
+    std::string operator()(const std::vector<Record>& a) const {  // inline tables
+      std::string o = "[";
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        o += i ? ", {" : "{";
+        bool first = true;
+        for (const auto& [name, x] : a[i]) {
+          o += (first ? "" : ", ") + name + " = " + std::visit(*this, as_value(x));
+          first = false;
+        }
+        o += "}";
+      }
       return o + "]";
     }
   };
@@ -112,6 +129,23 @@ std::string leaf(const Key& k) {
   return dot == std::string::npos ? k.path : k.path.substr(dot + 1);
 }
 
+/// The [[table.leaf]] blocks of an array-of-tables key k (after its table's other keys):
+/// every field of every table, commented with its unit and doc (and range when `ranges`).
+void emit_tables(std::ostringstream& os, const Key& k, const std::vector<Record>& tables,
+                 bool ranges) {
+  for (const Record& r : tables) {
+    os << "\n[[" << k.path << "]]  # " << k.doc << "\n";
+    for (const Key& f : k.fields) {
+      auto it = r.find(f.path);
+      if (it == r.end()) continue;
+      os << f.path << " = " << toml_value(as_value(it->second)) << comment(f);
+      const std::string rd = ranges ? range_doc(f) : "";
+      if (!rd.empty()) os << "; " << rd;
+      os << "\n";
+    }
+  }
+}
+
 }  // namespace
 
 std::string resolved_toml(const Kind& kind, const Params& params) {
@@ -124,8 +158,13 @@ std::string resolved_toml(const Kind& kind, const Params& params) {
     if (!table.empty()) os << "\n[" << table << "]\n";
     for (const Key* k : keys) {
       auto it = params.values().find(k->path);
-      if (it == params.values().end()) continue;
+      if (it == params.values().end() || k->type == Type::TableArray) continue;
       os << leaf(*k) << " = " << toml_value(it->second) << comment(*k) << "\n";
+    }
+    for (const Key* k : keys) {  // TOML: a table's [[arrays]] after its other keys
+      auto it = params.values().find(k->path);
+      if (it != params.values().end() && k->type == Type::TableArray)
+        emit_tables(os, *k, std::get<std::vector<Record>>(it->second), false);
     }
   });
   return os.str();
@@ -139,6 +178,7 @@ std::string describe_kind(const Kind& kind) {
   by_table(full_schema(kind), [&](const std::string& table, const std::vector<const Key*>& keys) {
     if (!table.empty()) os << "\n[" << table << "]\n";
     for (const Key* k : keys) {
+      if (k->type == Type::TableArray) continue;
       std::string r = range_doc(*k);
       if (k->def)
         os << leaf(*k) << " = " << toml_value(*k->def) << comment(*k);
@@ -147,6 +187,9 @@ std::string describe_kind(const Kind& kind) {
       if (!r.empty()) os << "; " << r;
       os << "\n";
     }
+    for (const Key* k : keys)
+      if (k->type == Type::TableArray && k->def)
+        emit_tables(os, *k, std::get<std::vector<Record>>(*k->def), true);
   });
   return os.str();
 }

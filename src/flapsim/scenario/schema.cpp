@@ -4,6 +4,14 @@
 
 namespace flapsim::scenario {
 
+Scalar to_scalar(const Value& v) {
+  if (const bool* b = std::get_if<bool>(&v)) return *b;
+  if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return *i;
+  if (const double* d = std::get_if<double>(&v)) return *d;
+  if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+  throw std::logic_error("schema: an array is not a table field's value");
+}
+
 Schema& Schema::add(Key k) {
   for (const Key& e : keys_)
     if (e.path == k.path) throw std::logic_error("schema: key declared twice: " + k.path);
@@ -24,42 +32,69 @@ Schema& Schema::set_default(const std::string& path, Value def) {
 
 Schema& Schema::real(const std::string& path, std::optional<double> def, Range r,
                      const std::string& unit, const std::string& doc) {
-  Key k{path, Type::Double, std::nullopt, r.min, r.max, r.min_exclusive, {}, -1, unit, doc};
+  Key k{path, Type::Double, std::nullopt, r.min, r.max, r.min_exclusive, {}, -1, unit, doc, {}};
   if (def) k.def = *def;
   return add(std::move(k));
 }
 
 Schema& Schema::integer(const std::string& path, std::optional<std::int64_t> def, Range r,
                         const std::string& doc) {
-  Key k{path, Type::Int, std::nullopt, r.min, r.max, r.min_exclusive, {}, -1, "", doc};
+  Key k{path, Type::Int, std::nullopt, r.min, r.max, r.min_exclusive, {}, -1, "", doc, {}};
   if (def) k.def = *def;
   return add(std::move(k));
 }
 
 Schema& Schema::boolean(const std::string& path, std::optional<bool> def, const std::string& doc) {
-  Key k{path, Type::Bool, std::nullopt, -1e300, 1e300, false, {}, -1, "", doc};
+  Key k{path, Type::Bool, std::nullopt, -1e300, 1e300, false, {}, -1, "", doc, {}};
   if (def) k.def = *def;
   return add(std::move(k));
 }
 
 Schema& Schema::string(const std::string& path, std::optional<std::string> def,
                        std::vector<std::string> choices, const std::string& doc) {
-  Key k{path, Type::String, std::nullopt, -1e300, 1e300, false, std::move(choices), -1, "", doc};
+  Key k{path, Type::String, std::nullopt, -1e300, 1e300, false, std::move(choices),
+        -1,   "",           doc,          {}};
   if (def) k.def = *def;
   return add(std::move(k));
 }
 
 Schema& Schema::reals(const std::string& path, std::optional<std::vector<double>> def, int size,
                       Range r, const std::string& unit, const std::string& doc) {
-  Key k{path, Type::DoubleArray, std::nullopt, r.min, r.max, r.min_exclusive, {}, size, unit, doc};
+  Key k{path, Type::DoubleArray, std::nullopt, r.min, r.max, r.min_exclusive, {}, size, unit, doc,
+        {}};
   if (def) k.def = *def;
   return add(std::move(k));
 }
 
 Schema& Schema::integers(const std::string& path, std::optional<std::vector<std::int64_t>> def,
                          int size, Range r, const std::string& doc) {
-  Key k{path, Type::IntArray, std::nullopt, r.min, r.max, r.min_exclusive, {}, size, "", doc};
+  Key k{path, Type::IntArray, std::nullopt, r.min, r.max, r.min_exclusive, {}, size, "", doc, {}};
   if (def) k.def = *def;
+  return add(std::move(k));
+}
+
+Schema& Schema::tables(const std::string& path, const Schema& fields,
+                       std::optional<std::vector<Record>> def, const std::string& doc) {
+  Key k{path, Type::TableArray, std::nullopt, -1e300, 1e300, false, {}, -1, "", doc, {}};
+  for (const Key& f : fields.keys()) {
+    if (f.type == Type::IntArray || f.type == Type::DoubleArray || f.type == Type::TableArray)
+      throw std::logic_error("schema: a table field must be a scalar: " + path + "." + f.path);
+    k.fields.push_back(f);
+  }
+  if (def) {
+    if (def->empty()) throw std::logic_error("schema: empty default array of tables: " + path);
+    for (Record& r : *def) {
+      for (const auto& [name, v] : r)
+        if (!fields.find(name))
+          throw std::logic_error("schema: default of an undeclared field: " + path + "." + name);
+      for (const Key& f : k.fields)
+        if (!r.count(f.path)) {
+          if (!f.def) throw std::logic_error("schema: default without required field " + f.path);
+          r[f.path] = to_scalar(*f.def);
+        }
+    }
+    k.def = std::move(*def);
+  }
   return add(std::move(k));
 }
 
@@ -104,6 +139,10 @@ const std::vector<double>& Params::reals(const std::string& path) const {
 }
 const std::vector<std::int64_t>& Params::integers(const std::string& path) const {
   return typed<std::vector<std::int64_t>>(get(path), path, "an array of integers");
+}
+
+const std::vector<Record>& Params::tables(const std::string& path) const {
+  return typed<std::vector<Record>>(get(path), path, "an array of tables");
 }
 
 std::string Params::where(const std::string& path) const {

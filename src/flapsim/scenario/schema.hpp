@@ -20,10 +20,19 @@
 
 namespace flapsim::scenario {
 
-enum class Type { Bool, Int, Double, String, IntArray, DoubleArray };
+enum class Type { Bool, Int, Double, String, IntArray, DoubleArray, TableArray };
+
+/// The value of one field of a table in an array of tables.
+using Scalar = std::variant<bool, std::int64_t, double, std::string>;
+/// One table of an array of tables (TOML `[[a.b]]`): field name -> value, every field of the
+/// key's `fields` present (defaults filled in).
+using Record = std::map<std::string, Scalar>;
 
 using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<std::int64_t>,
-                           std::vector<double>>;
+                           std::vector<double>, std::vector<Record>>;
+
+/// v as a table field's value (std::logic_error for an array).
+Scalar to_scalar(const Value& v);
 
 /// One key of a schema.
 struct Key {
@@ -36,6 +45,10 @@ struct Key {
   int array_size = -1;               ///< required array length (-1 = any non-empty)
   std::string unit;                  ///< "m", "m/s", "deg", "" for dimensionless
   std::string doc;                   ///< one line, shown in docs and the resolved file
+  /// TableArray: the keys of each table (path = the field's name; Bool, Int, Double or String;
+  /// a Double field with choices takes a number in range or one of those strings). The array
+  /// must hold at least one table.
+  std::vector<Key> fields;
 };
 
 /// The keys of one scenario kind. Builder-style: schema.real("vpm.h", 0.02, {0, 1}, "m", "...").
@@ -60,6 +73,11 @@ class Schema {
                 const std::string& unit, const std::string& doc);
   Schema& integers(const std::string& path, std::optional<std::vector<std::int64_t>> def, int size,
                    Range r, const std::string& doc);
+  /// An array of tables (TOML `[[path]]`, or `path = [{...}, ...]`) whose tables have the keys
+  /// `fields` (built with a Schema: its keys' paths are the field names); def: the tables'
+  /// given fields (the others take their defaults).
+  Schema& tables(const std::string& path, const Schema& fields,
+                 std::optional<std::vector<Record>> def, const std::string& doc);
 
   /// Adds a fully specified key (throws std::logic_error if the path is already declared).
   Schema& add_key(Key k) { return add(std::move(k)); }
@@ -85,6 +103,7 @@ class Params {
   const std::string& string(const std::string& path) const;
   const std::vector<double>& reals(const std::string& path) const;
   const std::vector<std::int64_t>& integers(const std::string& path) const;
+  const std::vector<Record>& tables(const std::string& path) const;
 
   /// "file:line" where the key was set, "--set" for an override, "default" otherwise. Use it
   /// in InputErrors a kind raises for cross-key checks (e.g. "domain too small for the ring").
