@@ -99,7 +99,11 @@ std::string range_doc(const Key& k) {
   std::ostringstream os;
   const bool has_min = k.min > -1e299, has_max = k.max < 1e299;
   if (!k.choices.empty()) {
-    os << "one of";
+    if (k.type == Type::Double)  // a number or a word
+      os << "range [" << (has_min ? toml_real(k.min) : "-inf") << ", "
+         << (has_max ? toml_real(k.max) : "inf") << "] or";
+    else
+      os << "one of";
     for (const auto& c : k.choices) os << " \"" << c << "\"";
   } else if (has_min || has_max) {
     os << "range " << (k.min_exclusive ? "(" : "[") << (has_min ? toml_real(k.min) : "-inf") << ", "
