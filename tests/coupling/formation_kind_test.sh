@@ -9,7 +9,8 @@
 #      ibis-fixed's 5 % resolution tolerance);
 #   3. a follower one span directly behind lifts more in spatial anti-phase than in spatial
 #      phase, by more than 2 % of its lift alone (twice that upstream bound);
-#   4. an unknown key of a [[formation.bird]] table is bad input (exit 2, naming line and key).
+#   4. an unknown key of a [[formation.bird]] table, and a freed body, are bad input (exit 2,
+#      naming the line and key).
 # Usage: formation_kind_test.sh FLAPSIM_EXE
 set -euo pipefail
 exe=${1:?flapsim executable}
@@ -70,4 +71,10 @@ set -e
 [[ $rc -eq 2 ]] || { echo "4: exit $rc, expected 2"; cat "$tmp/bad.log"; exit 1; }
 grep -q "bad.toml:4" "$tmp/bad.log" && grep -q "unknown key 'dX'" "$tmp/bad.log" ||
   { echo "4: the message does not name the line and key"; cat "$tmp/bad.log"; exit 1; }
+set +e
+"$exe" check scenarios/formation.toml --set body.free_pitch=true > "$tmp/free.log" 2>&1
+rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -q "body.free_pitch" "$tmp/free.log" ||
+  { echo "4: a freed body: exit $rc, expected 2 naming the key"; cat "$tmp/free.log"; exit 1; }
 echo "formation: all checks passed"

@@ -100,6 +100,11 @@ std::vector<cp::FormationBird> birds_from(const Params& p) {
 cp::RunSpec spec_from(const Params& p) {
   cp::RunSpec s;
   s.model = coupling_from(p);
+  for (int i = 0; i < 6; ++i) {
+    const std::string key = std::string("body.free_") + bird::body_coord_name(i);
+    if (p.boolean(key))
+      throw InputError(p.where(key), "key '" + key + "': the birds of a formation are held fixed");
+  }
   s.resolution = resolution_from(p);
   s.domain = domain_from(p);
   s.periods = static_cast<int>(p.integer("time.periods"));

@@ -377,7 +377,7 @@ void CoupledRun::load_checkpoint(const io::CheckpointReader& r) {
 CoupledRun::~CoupledRun() = default;
 
 void CoupledRun::set_gait_target(const bird::GaitParams& p) {
-  bird_.set_gait_target(bird_.state().t, p);
+  for (auto& b : birds_) b->set_gait_target(b->state().t, p);  // each keeps its phase lag
 }
 
 const bird::GaitParams& CoupledRun::gait_target() const { return bird_.gait().target(); }

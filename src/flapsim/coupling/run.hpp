@@ -207,7 +207,8 @@ class CoupledRun {
   bool run_period();
   bool ended() const { return ended_; }
 
-  /// From the current time on, move the gait smoothly to p (both wings; Gait::set_target).
+  /// From the current time on, move the gait smoothly to p (both wings of every bird, each
+  /// with its phase lag; Gait::set_target).
   void set_gait_target(const bird::GaitParams& p);
   const bird::GaitParams& gait_target() const;
 
