@@ -1,8 +1,8 @@
 // Tests of formation flight (coupling/formation.hpp, the birds of CoupledRun) on a coarse grid:
 // a formation of one bird is the single-bird run bit for bit; a leader with a follower two
 // spans behind is nearly what it is alone; a follower directly behind the leader lifts more
-// flapping in spatial anti-phase than in spatial phase (the leader's downwash); placement,
-// phase and domain; what a formation refuses.
+// flapping in spatial anti-phase than in spatial phase (the leader's downwash); the order of
+// the birds does not matter; placement, phase and domain; what a formation refuses.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "flapsim/core/error.hpp"
 #include "flapsim/coupling/formation.hpp"
@@ -145,6 +146,31 @@ TEST(Formation, DirectlyBehindAntiPhaseLiftsMoreThanSpatialPhase) {
   const double lift_leader = -in_phase.birds[0].periods.back().FZ;
   EXPECT_GT(lift_anti - lift_in, 0.01 * lift_leader)
       << "spatial phase " << lift_in << " N, anti-phase " << lift_anti << " N";
+}
+
+// Every bird samples the others' bound vorticity of the previous step, so the order in which
+// the birds step changes only the order of the sums (the particles' P2M): the same forces to
+// round-off. Tolerance 1e-9 relative: round-off (1e-16 per operation) grown over 38 steps of
+// a flow that amplifies differences little at this resolution (the kind's run agrees to its
+// 12 printed digits); a bird seeing the other's new lines instead of the previous step's
+// would change the forces by the lag of one step, about 1e-3.
+TEST(Formation, TheOrderOfTheBirdsDoesNotMatter) {
+  RunSpec s = coarse_spec(2);
+  const double phi = spatial_phase(1.25, kF, kU0);
+  s.birds = {bird("leader", 0, 0, 0), bird("follower", 1.25, 1.15, phi)};
+  const RunResult a = run_in(s, temp_dir("order_a"));
+  std::swap(s.birds[0], s.birds[1]);
+  const RunResult b = run_in(s, temp_dir("order_b"));
+  ASSERT_EQ(a.status, Status::ok);
+  ASSERT_EQ(b.status, Status::ok);
+  for (int k = 0; k < 2; ++k) {
+    const BirdPeriodMean& x = a.birds[k].periods.back();
+    const BirdPeriodMean& y = b.birds[1 - k].periods.back();
+    const double F = std::hypot(x.FX, x.FZ);
+    EXPECT_NEAR(x.FX, y.FX, 1e-9 * F);
+    EXPECT_NEAR(x.FZ, y.FZ, 1e-9 * F);
+    EXPECT_NEAR(x.P, y.P, 1e-9 * x.P);
+  }
 }
 
 TEST(Formation, PlacementPhaseAndDomain) {
