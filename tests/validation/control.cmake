@@ -22,8 +22,9 @@ set_tests_properties(control.ibis-identify.coarse control.ibis-equilibrium.coars
   PROPERTIES LABELS "validation" TIMEOUT 900)
 # The free-flight kinds (cases/flight.hpp): the full cases at h = 5 cm are long; make test
 # flies each on the coarse grid for a few periods and checks the mechanics
-# (tests/validation/check_flight.py): hold, release, loops, outputs, with X, Z and pitch free
-# (the kinds' default) and, for the trim, with the pitch held too.
+# (tests/validation/check_flight.py): hold, release, loops, outputs, with the kinds' default
+# freed coordinates (the trim: X, Z and pitch, and X and Z alone too; the speed step and the
+# power table: X and Z).
 flapsim_validation(ibis-trim LONG TIMEOUT 14400)
 flapsim_validation(ibis-speed-step LONG TIMEOUT 28800)
 flapsim_validation(power-table LONG TIMEOUT 28800)
@@ -45,14 +46,14 @@ add_test(NAME control.ibis-speed-step.coarse
   COMMAND sh -c "$<TARGET_FILE:flapsim> run scenarios/ibis_speed_step.toml ${_coarse} ${_flight} \
     --set speed.t_step=0.6 --set speed.ramp=0.25 --set speed.t_end=1.0 \
     --out ${CMAKE_CURRENT_BINARY_DIR}/speed_step_coarse > /dev/null \
-    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/speed_step_coarse ibis-speed-step 2 2 x-z-pitch -1"
+    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/speed_step_coarse ibis-speed-step 2 2 x-z -1"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME control.power-table.coarse
   COMMAND sh -c "$<TARGET_FILE:flapsim> run scenarios/power_table.toml ${_coarse} ${_flight} \
     --set power.free_periods=2 --set power.check_periods=1 --set power.speeds=[14,16] \
     --set power.stall=separation-lag \
     --out ${CMAKE_CURRENT_BINARY_DIR}/power_coarse > /dev/null \
-    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/power_coarse power-table 2 2 x-z-pitch"
+    && ${_check} ${CMAKE_CURRENT_BINARY_DIR}/power_coarse power-table 2 2 x-z"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(control.ibis-trim.coarse control.ibis-trim.coarse.x-z
   control.ibis-speed-step.coarse

@@ -37,6 +37,10 @@ constexpr std::array<double, 4> kTableGait = {4.15, 4, 28.1, 38.4};  // as ibis-
 
 void power_keys(Schema& s) {
   flight_keys(s, kTableGait, 4);
+  // The pitch held: freed, the flights off the design speed drift in pitch and gait through
+  // the 20 free periods and the quasi-steady one at 14 m/s is lost (docs/control.md,
+  // "Power table").
+  s.set_default("control.free", std::string("x-z"));
   s.reals("power.speeds", std::vector<double>{14, 15, 16}, -1, {5, 30}, "m/s",
           "flight speeds of the table (each: flow.speed of one trimmed flight)");
   s.string("power.stall", std::string("both"), {"both", "separation-lag", "quasi-steady"},

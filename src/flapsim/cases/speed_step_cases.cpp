@@ -34,6 +34,9 @@ void speed_step_keys(Schema& s) {
   // measured in this run at h = 5 cm) damps v_Z, and with the paper's gains the integral then
   // removes the error at k_I / c = 0.17 1/s instead of a (docs/control.md, "Speed step").
   s.set_default("control.vz_damping", 4.5);
+  // The pitch held: freed, the ramp's thrust demand (A_sX to 48 deg) brings a nose-down moment
+  // S does not predict there, and the bird is lost in the ramp (docs/control.md, "Speed step").
+  s.set_default("control.free", std::string("x-z"));
   s.real("speed.v_start", -1.0, {-5, 5}, "m/s", "reference v_X in the domain before the step");
   s.real("speed.v_end", 1.0, {-5, 5}, "m/s", "reference v_X after the step");
   s.real("speed.t_step", 20.0, Schema::positive(), "s", "start of the ramp");
