@@ -73,4 +73,27 @@ expect ibis-trim.tumble none free "$tmp/tumble" -- "$exe" run scenarios/ibis_tri
   "${coarse[@]}" --set control.hold_periods=2 --set trim.free_periods=10 --set wake.periods=1 \
   --set body.length=0.18 --set control.update=period --set gait.blend_time=0.25 \
   --set output.field_phases=0 --no-plots -q -j 1 --out "$tmp/tumble"
+# Several birds on one flow: a NaN in one bird's circulation stops the formation run.
+expect formation.circulation circulation@30 lifting-line "$tmp/formation" -- "$exe" run \
+  scenarios/formation.toml "${coarse[@]}" --set resolution.cfl=2 --set wake.periods=0.3 \
+  --set time.periods=1 --set formation.solo=false \
+  --set 'formation.bird=[{name = "leader"}, {name = "follower", dx = 1.25}]' \
+  --no-plots -q -j 1 --out "$tmp/formation"
+# A held bird the domain does not hold (its wing tips within 3 h of the grid's edge at h =
+# 10 cm with the default half width and height) is bad input: exit 2 naming the domain keys,
+# no results.
+set +e
+"$exe" run scenarios/default.toml --set resolution.h=0.1 --set resolution.line_points=9 \
+  --set time.periods=1 --set wake.cv_box=false --no-plots -q -j 1 --out "$tmp/small" \
+  > "$tmp/small.log" 2>&1
+rc=$?
+set -e
+if [ "$rc" != 2 ] || ! grep -q "domain.half_width" "$tmp/small.log" ||
+   grep -q '"results"' "$tmp/small/summary.json"; then
+  echo "domain too small: exit $rc, expected 2 naming domain.half_width with no results"
+  cat "$tmp/small.log"
+  fails=$((fails + 1))
+else
+  echo "domain too small: exit 2 ($(grep -o 'error: .*' "$tmp/small.log" | head -1))"
+fi
 exit $fails

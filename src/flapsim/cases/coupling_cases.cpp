@@ -213,6 +213,7 @@ const char* status_name(cp::Status s) {
 void run_ibis_fixed(const Params& p, scenario::RunContext& ctx) {
   const cp::RunSpec spec = spec_from(p);
   const cp::RunResult a = cp::run_coupled(spec, ctx.out, ctx.progress);
+  require_held_bird_inside(a);
   const FlowParams flow = flow_from(p);
   const double q = 0.5 * flow.rho * flow.U0 * flow.U0;
   auto& H = ctx.result.headline;

@@ -159,6 +159,7 @@ const char* status_name(cp::Status s) {
 void run_formation(const Params& p, scenario::RunContext& ctx) {
   const cp::RunSpec spec = spec_from(p);
   const cp::RunResult a = cp::run_coupled(spec, ctx.out, ctx.progress);
+  require_held_bird_inside(a);
   const std::size_t n = spec.birds.size();
   // Each bird alone, in the same domain (a single bird is its own reference).
   std::vector<cp::RunResult> solo;

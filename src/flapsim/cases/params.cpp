@@ -402,4 +402,13 @@ nlohmann::json coupled_plan(const scenario::Params& p, int periods) {
   return j;
 }
 
+void require_held_bird_inside(const coupling::RunResult& r) {
+  if (r.status == coupling::Status::ok) return;
+  throw InputError("domain.half_width, domain.half_height",
+                   r.status_detail +
+                       ": the held bird's wing tips must stay 3 resolution.h inside "
+                       "the flow grid; widen domain.half_width or domain.half_height "
+                       "(or refine resolution.h)");
+}
+
 }  // namespace flapsim::cases

@@ -73,6 +73,11 @@ coupling::Resolution resolution_from(const scenario::Params& p);
 void domain_keys(scenario::Schema& s);
 coupling::Domain domain_from(const scenario::Params& p);
 
+/// For a run of held birds: a run that stopped because a wing tip or the CG came within 3 h of
+/// the grid's edge (the domain does not hold the bird at this h) as an InputError naming the
+/// domain keys, with nothing reported; a run that completed passes.
+void require_held_bird_inside(const coupling::RunResult& r);
+
 void wake_keys(scenario::Schema& s);
 coupling::DiagnosticsSpec diagnostics_from(const scenario::Params& p);
 
