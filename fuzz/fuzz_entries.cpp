@@ -133,6 +133,22 @@ void read_value_lists(const io::CheckpointReader& r) {
       coupling::StepReport sr;
       coupling::visit(a, sr);
     });
+    each([](Archive& a) {  // the free flight's loops (cases/flight.cpp)
+      control::Pid::State pid;
+      coupling::visit(a, pid);
+      control::LongitudinalController::State lc;
+      coupling::visit(a, lc);
+      control::TrimController::State tc;
+      coupling::visit(a, tc);
+    });
+    each([](Archive& a) {
+      control::PidGains g;
+      coupling::visit(a, g);
+      control::LongitudinalModel m;
+      coupling::visit(a, m);
+      control::LongitudinalState st;
+      coupling::visit(a, st);
+    });
     each([](Archive& a) {
       std::vector<geometry::LiftingLine> l;
       a.list(l);
