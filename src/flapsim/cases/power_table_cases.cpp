@@ -41,6 +41,11 @@ void power_keys(Schema& s) {
   // the 20 free periods and the quasi-steady one at 14 m/s is lost (docs/control.md,
   // "Power table").
   s.set_default("control.free", std::string("x-z"));
+  // The loops of the speed step (speed_step_cases.cpp): off the design speed the
+  // pseudo-inverse over all four parameters drifts along A_sY, where S's thrust does not hold,
+  // and the sink-rate damping placed in the v_Z loop (docs/control.md, "Power table").
+  s.set_default("control.allocate", std::string("hold-A_sY"));
+  s.set_default("control.vz_damping", 4.5);
   s.reals("power.speeds", std::vector<double>{14, 15, 16}, -1, {5, 30}, "m/s",
           "flight speeds of the table (each: flow.speed of one trimmed flight)");
   s.string("power.stall", std::string("both"), {"both", "separation-lag", "quasi-steady"},
