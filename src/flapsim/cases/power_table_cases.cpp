@@ -46,6 +46,9 @@ void power_keys(Schema& s) {
   // and the sink-rate damping placed in the v_Z loop (docs/control.md, "Power table").
   s.set_default("control.allocate", std::string("hold-A_sY"));
   s.set_default("control.vz_damping", 4.5);
+  // No frozen-wake picture (figure 12 is of the trimmed wake): its slabs, kept for every
+  // period, would make a long run's memory and checkpoints grow by 4 MB per period.
+  s.set_default("wake.frozen", false);
   s.reals("power.speeds", std::vector<double>{14, 15, 16}, -1, {5, 30}, "m/s",
           "flight speeds of the table (each: flow.speed of one trimmed flight)");
   s.string("power.stall", std::string("both"), {"both", "separation-lag", "quasi-steady"},

@@ -37,6 +37,9 @@ void speed_step_keys(Schema& s) {
   // The pitch held: freed, the ramp's thrust demand (A_sX to 48 deg) brings a nose-down moment
   // S does not predict there, and the bird is lost in the ramp (docs/control.md, "Speed step").
   s.set_default("control.free", std::string("x-z"));
+  // No frozen-wake picture (figure 12 is of the trimmed wake): its slabs, kept for every
+  // period, would make a long run's memory and checkpoints grow by 4 MB per period.
+  s.set_default("wake.frozen", false);
   s.real("speed.v_start", -1.0, {-5, 5}, "m/s", "reference v_X in the domain before the step");
   s.real("speed.v_end", 1.0, {-5, 5}, "m/s", "reference v_X after the step");
   s.real("speed.t_step", 20.0, Schema::positive(), "s", "start of the ramp");
