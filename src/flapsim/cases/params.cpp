@@ -404,11 +404,12 @@ nlohmann::json coupled_plan(const scenario::Params& p, int periods) {
 
 void require_held_bird_inside(const coupling::RunResult& r) {
   if (r.status == coupling::Status::ok) return;
-  throw InputError("domain.half_width, domain.half_height",
+  throw InputError("domain.front, domain.half_width, domain.half_height",
                    r.status_detail +
-                       ": the held bird's wing tips must stay 3 resolution.h inside "
-                       "the flow grid; widen domain.half_width or domain.half_height "
-                       "(or refine resolution.h)");
+                       ": the held bird's wing tips must stay 3 resolution.h inside the flow "
+                       "grid; widen the domain on that side (domain.front ahead, "
+                       "domain.half_width across, domain.half_height up and down) or refine "
+                       "resolution.h");
 }
 
 }  // namespace flapsim::cases

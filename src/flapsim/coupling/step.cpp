@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "flapsim/core/error.hpp"
 #include "flapsim/core/fault.hpp"
@@ -203,14 +204,16 @@ bool CoupledBird::pose_at_t_n() {
   const double margin = 3 * g.h;
   for (int side = 0; side < 2; ++side)
     for (const Vec3& x : {fb::wingtip_position(bird_, d_lines_, side), cog()}) {
-      bool inside = true;
-      for (int a = 0; a < 3; ++a)
-        inside = inside && x[a] > g.origin[a] + margin &&
-                 x[a] < g.origin[a] + (g.n[a] - 1) * g.h - margin;
-      if (!inside) {
+      for (int a = 0; a < 3; ++a) {
+        const double lo = g.origin[a] + margin, hi = g.origin[a] + (g.n[a] - 1) * g.h - margin;
+        if (x[a] > lo && x[a] < hi) continue;  // (false for a NaN too)
+        static const char* faces[3][2] = {{"back", "front"}, {"-Y", "+Y"}, {"-Z", "+Z"}};
+        char where[160];
+        std::snprintf(where, sizeof where, " (%c = %.4g m, within 3 h of the grid's %s face)",
+                      "XYZ"[a], x[a], faces[a][x[a] < lo ? 0 : 1]);
         r_.status = Status::left_domain;
-        r_.status_detail =
-            "bird position (wing tip or CoG) outside the flow grid at step " + std::to_string(n_);
+        r_.status_detail = "bird position (wing tip or CoG) outside the flow grid at step " +
+                           std::to_string(n_) + where;
         return false;
       }
     }
